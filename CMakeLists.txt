@@ -13,6 +13,17 @@ endif()
 option(TERRANAUT_WERROR "Treat warnings as errors (CI)" OFF)
 option(TERRANAUT_TESTS "Build tests and benchmarks" ON)
 
+# ccache when the machine has it (developer machines); a bare machine builds without it.
+find_program(TERRANAUT_CCACHE ccache)
+if(TERRANAUT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${TERRANAUT_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${TERRANAUT_CCACHE})
+endif()
+
+# Absolute source/build paths live in one generated header, not in every compile line, so the
+# command lines (and ccache keys) are the same in every checkout.
+configure_file(${CMAKE_SOURCE_DIR}/src/terranaut_paths.h.in ${CMAKE_BINARY_DIR}/generated/terranaut_paths.h @ONLY)
+
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
@@ -53,11 +64,10 @@ endif()
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(terranaut_core STATIC ${CORE_SOURCES})
-target_include_directories(terranaut_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(terranaut_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(terranaut_core PRIVATE ${TERRANAUT_WARNINGS} -ffp-contract=off)
 # -ffp-contract=off: no fused multiply-adds, so seeded generation gives the same bytes on every machine.
 target_compile_definitions(terranaut_core PUBLIC
-  TERRANAUT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL GLFW_INCLUDE_NONE)
 target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB ${CMAKE_DL_LIBS})
 

@@ -8,9 +8,6 @@ file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.
 add_library(terranaut_testing STATIC ${COMMON_SOURCES})
 target_include_directories(terranaut_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(terranaut_testing PRIVATE ${TERRANAUT_WARNINGS})
-target_compile_definitions(terranaut_testing PUBLIC
-  TERRANAUT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output"
-  TERRANAUT_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(terranaut_testing PUBLIC terranaut_core GTest::gtest)
 
 foreach(module platform gl render_graph passes planet astronaut game app tools)

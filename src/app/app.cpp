@@ -1,5 +1,6 @@
 // runApp: the top-level flow shared by window and headless runs.
 #include "app/app.h"
+#include "terranaut_paths.h"
 
 #include "app/atomic_file.h"
 #include "app/fixed_timestep.h"

@@ -1,5 +1,6 @@
 // GameScene implementation: simulation step, GPU mirror sync, frame inputs, HUD.
 #include "app/game_scene.h"
+#include "terranaut_paths.h"
 
 #include "app/atomic_file.h"
 #include "app/bench_report.h"

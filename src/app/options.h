@@ -2,6 +2,7 @@
 // so a flag cannot be accepted without being documented.
 #pragma once
 
+#include "terranaut_paths.h"
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -1,5 +1,6 @@
 // Command-line parsing: every flag in both spellings, defaults, and the usage errors.
 #include "app/options.h"
+#include "terranaut_paths.h"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 // composite at a given size and quality. Wall-clocked with glFinish on both sides (llvmpipe's timer
 // queries lie). Args: width, height, halfResolution, maxSteps.
 #include "gl/buffer.h"
+#include "terranaut_paths.h"
 #include "gl/shader_loader.h"
 #include "passes/clouds.h"
 #include "passes/frame_inputs.h"

@@ -2,6 +2,7 @@
 // from the graph's FinishCpu mode (glFinish around each pass): llvmpipe's timer queries are not
 // meaningful. Counters report the median ms of each pass over the run.
 #include "gl/shader_loader.h"
+#include "terranaut_paths.h"
 #include "passes/renderer.h"
 #include "passes/test_sphere_drawer.h"
 #include "platform/gl_context.h"

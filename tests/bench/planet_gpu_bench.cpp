@@ -2,6 +2,7 @@
 // dirty-row upload of one brush edit. Headless EGL/OSMesa. llvmpipe's timer queries are not meaningful,
 // so the default is glFinish + steady clock; TERRANAUT_BENCH_GPU_TIMERS=1 uses GL_TIME_ELAPSED.
 #include "gl/shader_loader.h"
+#include "terranaut_paths.h"
 #include "planet/planet_density.h"
 #include "planet/planet_gpu.h"
 #include "platform/gl_context.h"

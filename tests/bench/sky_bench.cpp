@@ -1,6 +1,7 @@
 // Sky and IBL costs on the headless context: atmosphere LUT rebuild, per-frame sky at 640x360, and
 // the DynamicSky bake. Wall-clocked with glFinish on both sides (llvmpipe's timer queries lie).
 #include "gl/shader_loader.h"
+#include "terranaut_paths.h"
 #include "passes/dynamic_sky.h"
 #include "passes/frame_inputs.h"
 #include "platform/gl_context.h"

@@ -1,5 +1,6 @@
 // Implementation of the shared test path helpers.
 #include "common/test_paths.h"
+#include "terranaut_paths.h"
 
 #include <array>
 #include <cstdio>
