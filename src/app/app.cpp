@@ -192,7 +192,8 @@ int runApp(int argc, const char* const* argv) {
     return kExitOk;
   }
   std::string why;
-  for (const auto* out : {&opt.screenshot, &opt.dumpState, &opt.trace, &opt.exportMesh, &opt.exportDensity, &opt.dumpGraph}) {
+  for (const auto* out : {&opt.screenshot, &opt.dumpState, &opt.trace, &opt.exportMesh, &opt.exportDensity, &opt.dumpGraph,
+                          &opt.save}) {
     if (!parentWritable(*out, why)) {
       std::fprintf(stderr, "terranaut: %s\n", why.c_str());
       return kExitUsage;

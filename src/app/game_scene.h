@@ -32,6 +32,7 @@ class Bloom;
 namespace terranaut::app {
 
 class Hud;
+class SaveSlots;
 
 class GameScene final : public Scene {
 public:
@@ -54,6 +55,7 @@ private:
   passes::FrameInputs frameInputs() const;
   void addSkyHooks();
   void loadAstronaut(const gl::ShaderLoader& shaders);
+  void startSaves(bool windowed);
 
   const Options& options_;
   game::Simulation sim_;
@@ -67,6 +69,7 @@ private:
   std::unique_ptr<passes::Bloom> bloom_;
   std::uint64_t regenerationsSeen_ = 0;
   std::unique_ptr<Hud> hud_;
+  std::unique_ptr<SaveSlots> saves_;
   std::unique_ptr<astronaut::Model> model_;
   std::unique_ptr<astronaut::AnimationStateMachine> animation_;
   std::unique_ptr<astronaut::gpu::AstronautRenderer> astronautGpu_;
