@@ -135,6 +135,9 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   GLFWwindow* win = rc.ctx.window();
   platform::InputState input;
   GlfwInput glfwInput(win, input);
+  // A replayed script steers the camera and sculpts from its first event, as in headless runs,
+  // instead of its first click only capturing the cursor.
+  if (script) glfwInput.capture();
   gl::Framebuffer readFbo("present.read");
   FixedTimestep clock;
   double last = glfwGetTime();

@@ -33,16 +33,18 @@ void GlfwInput::onKey(GLFWwindow* w, int key, int scancode, int action, int mods
   }
 }
 
+void GlfwInput::capture() {
+  glfwSetInputMode(win_, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
+  state_.cursorCaptured = true;
+  haveLast_ = false;
+}
+
 void GlfwInput::onButton(GLFWwindow* w, int button, int action, int mods) {
   hud_input::mouseButton(w, button, action, mods);
   auto* s = self(w);
   if (!s->state_.cursorCaptured) {
     // The first click only captures the cursor (unless it lands on a HUD panel); it does not sculpt.
-    if (action == GLFW_PRESS && !hud_input::wantsMouse()) {
-      glfwSetInputMode(w, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
-      s->state_.cursorCaptured = true;
-      s->haveLast_ = false;
-    }
+    if (action == GLFW_PRESS && !hud_input::wantsMouse()) s->capture();
     return;
   }
   if (button == GLFW_MOUSE_BUTTON_LEFT) s->state_.setButton(platform::MouseButton::Left, action == GLFW_PRESS);

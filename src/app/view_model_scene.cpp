@@ -1,15 +1,15 @@
-// ViewModelScene: load (or fall back), pick the clip, frame the posed bounds, and render each frame
+// ViewModelScene: load (a file that does not load is an error: the model is the point), pick the clip, frame the posed bounds, and render each frame
 // through passes::Renderer with the model's GPU-skinned drawer and a ground disc.
 #include "app/view_model_scene.h"
 
 #include "astronaut/cpu_skinning.h"
-#include "astronaut/fallback_figure.h"
 #include "astronaut/gltf_model.h"
 #include "astronaut/gpu/astronaut_renderer.h"
 #include "astronaut/gpu/ground_disc.h"
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 namespace terranaut::app {
 
@@ -43,12 +43,12 @@ ModelFraming frameBounds(glm::vec3 boundsMin, glm::vec3 boundsMax, float fovY, f
 ViewModelScene::ViewModelScene(const SceneContext& ctx) : options_(ctx.options), size_(ctx.size) {
   astronaut::LoadOptions lo;
   lo.armatureFix = toArmatureFix(options_.astronautFix);
-  if (auto m = astronaut::tryLoadModel(options_.viewModel, lo, &loadError_)) {
-    model_ = std::move(*m);
-  } else {
-    std::cerr << "terranaut: --view-model: " << loadError_ << " (showing the fallback figure)\n";
-    model_ = astronaut::makeFallbackFigure();
-  }
+  // Unlike --astronaut (where the game goes on with the built-in figure), the viewer has nothing to
+  // show without the file: runApp turns this into one error line and exit 3, before any output.
+  std::string loadError;
+  auto m = astronaut::tryLoadModel(options_.viewModel, lo, &loadError);
+  if (!m) throw std::runtime_error("--view-model: " + loadError);
+  model_ = std::move(*m);
   if (!model_.clips.empty()) {
     clip_ = options_.clip.empty() ? 0 : model_.findClip(options_.clip);
     if (clip_ < 0) {
@@ -137,8 +137,6 @@ unsigned ViewModelScene::outputTexture() const { return renderer_->outputTexture
 void ViewModelScene::dumpState(nlohmann::json& j) const {
   j["scene"] = "view-model";
   j["file"] = options_.viewModel;
-  j["loadError"] = loadError_;
-  j["fallback"] = !loadError_.empty();
   j["clip"] = clip_ >= 0 ? model_.clips[std::size_t(clip_)].name : std::string();
   j["time"] = animationTime();
   j["vertices"] = model_.positions.size();

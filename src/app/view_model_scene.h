@@ -1,6 +1,6 @@
 // ViewModelScene (--view-model FILE [--clip NAME] [--time T]): one glTF model alone on a ground disc,
 // framed from its posed bounds at a 3/4 view under a fixed sun, so users can check their own assets.
-// A file that fails to load is reported on stderr in one line and the fallback figure is shown.
+// A file that fails to load is an error (the constructor throws; runApp prints one line and exits 3).
 #pragma once
 
 #include "app/scene.h"
@@ -44,7 +44,6 @@ public:
   passes::Renderer& renderer() { return *renderer_; }
   astronaut::gpu::AstronautRenderer& drawer() { return *drawer_; }
   const astronaut::Model& model() const { return model_; }
-  const std::string& loadError() const { return loadError_; }
   const ModelFraming& framing() const { return framing_; }
   float animationTime() const;
 
@@ -53,7 +52,6 @@ private:
 
   const Options& options_;
   astronaut::Model model_;
-  std::string loadError_;
   int clip_ = -1;
   std::unique_ptr<passes::Renderer> renderer_;
   std::unique_ptr<astronaut::gpu::AstronautRenderer> drawer_;

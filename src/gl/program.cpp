@@ -61,6 +61,12 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
 
 Program::~Program() {
   if (id_) {
+    // A program deleted while current stays current until unbound, and its name is then gone:
+    // anyone who saved GL_CURRENT_PROGRAM meanwhile (ImGui's state backup in the HUD) re-binds a dead
+    // name (GL_INVALID_VALUE). Unbinding first means no deleted program is ever current.
+    GLint current = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+    if (static_cast<GLuint>(current) == id_) glUseProgram(0);
     glDeleteProgram(id_);
     detail::countDestroy();
   }

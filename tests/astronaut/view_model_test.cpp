@@ -1,6 +1,6 @@
 // The --view-model scene end to end: goldens of the generated astronaut in every clip and of two
 // Khronos samples, motion vectors on the moving model, the skinning pass in the frame graph, and the
-// fallback figure for a file that does not load.
+// error (not a fallback figure) for a file that does not load.
 #include "app/view_model_scene.h"
 #include "astronaut/gpu/astronaut_renderer.h"
 #include "common/gl_test_context.h"
@@ -54,7 +54,6 @@ TEST_P(ViewModelGolden, MatchesGolden) {
   REQUIRE_GL();
   const GoldenCase& c = GetParam();
   ViewModelFixture f(c.file, c.clip, c.time);
-  EXPECT_TRUE(f.scene->loadError().empty()) << f.scene->loadError();
   const app::Image img = f.render();
   EXPECT_TRUE(matchesGolden(std::string("astronaut_") + c.name, img, {}, rendererTag()));
   EXPECT_NO_GL_ERRORS();
@@ -149,21 +148,15 @@ TEST(ViewModel, SkinningPassRunsBeforeShadowsAndGBuffer) {
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(ViewModel, UnloadableFileShowsTheFallbackFigure) {
+TEST(ViewModel, UnloadableFileIsAnErrorNamingTheFile) {
   REQUIRE_GL();
-  ViewModelFixture f((outputDir() / "does_not_exist.glb").string());
-  EXPECT_NE(f.scene->loadError().find("does_not_exist.glb"), std::string::npos) << f.scene->loadError();
-  EXPECT_FALSE(f.scene->model().positions.empty());
-  GBufferProbe probe;
-  probe.attach(f.scene->renderer());
-  f.render();
-  // The fallback figure (albedo not the ground's grey) covers a good part of the frame.
-  int figure = 0;
-  for (std::size_t i = 0; i + 3 < probe.albedo.size(); i += 4) {
-    const int r = probe.albedo[i], g = probe.albedo[i + 1], b = probe.albedo[i + 2];
-    if (probe.albedo[i + 3] > 0 && (std::abs(r - g) > 8 || std::abs(g - b) > 8 || r > 200)) ++figure;
+  const std::string missing = (outputDir() / "does_not_exist.glb").string();
+  try {
+    ViewModelFixture f(missing);
+    FAIL() << "a view-model scene was built from a file that does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("does_not_exist.glb"), std::string::npos) << e.what();
   }
-  EXPECT_GT(figure, 500);
   EXPECT_NO_GL_ERRORS();
 }
 

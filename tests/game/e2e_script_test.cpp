@@ -188,3 +188,25 @@ TEST(GameE2E, ViewModelRendersAModelAlone) {
   }
   EXPECT_GT(orange, 50);
 }
+
+// The model viewer has nothing to show without its file: one error line naming it, exit 3 (bad
+// asset), and no screenshot or state file left behind (issue 10 item 4). The game's --astronaut keeps
+// its fallback figure (BrokenAstronautFallsBackAndKeepsRunning).
+TEST(GameE2E, ViewModelOfAFileThatDoesNotLoadExits3WithoutOutputs) {
+  for (const char* broken : {"truncated.glb", "bad_json.gltf", "missing_external_buffer.gltf"}) {
+    const auto png = out(std::string("view_model_broken_") + broken + ".png");
+    const auto state = out(std::string("view_model_broken_") + broken + ".json");
+    fs::remove(png);
+    fs::remove(state);
+    std::string log;
+    const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 64x64 --view-model " +
+                                      (tt::sourceDir() / "tests/data/gltf_broken" / broken).string() +
+                                      " --screenshot " + png.string() + " --dump-state " + state.string(),
+                                  &log);
+    EXPECT_EQ(rc, 3) << broken << ": " << log;
+    EXPECT_NE(log.find(broken), std::string::npos) << log;
+    EXPECT_EQ(log.find("fallback"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(png)) << broken;
+    EXPECT_FALSE(fs::exists(state)) << broken;
+  }
+}
