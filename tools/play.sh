@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds Terranaut (Release) and runs it: a window when a display exists, otherwise a headless
-# scripted render to terranaut.png. Extra arguments go to the game (e.g. --seed 7, --noclouds).
+# scripted render to terranaut.png (640x360, 240 frames: well under a minute on llvmpipe, with a
+# progress line on a terminal). Extra arguments go to the game (e.g. --seed 7, --noclouds).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup-deps.sh"
@@ -11,5 +12,5 @@ if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
   exec "$bin" "$@"
 fi
 out="$root/terranaut.png"
-"$bin" --headless --size 1280x720 --frames 240 --script "$root/assets/scripts/demo.txt" --screenshot "$out" "$@"
+"$bin" --headless --size 640x360 --frames 240 --script "$root/assets/scripts/demo.txt" --screenshot "$out" "$@"
 echo "no display: rendered a headless frame to $out"

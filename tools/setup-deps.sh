@@ -7,6 +7,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libimgui-dev
   libegl-dev libegl1 libopengl0 libgl1-mesa-dri libegl-mesa0 libosmesa6
   libgtest-dev googletest libbenchmark-dev glslang-tools
+  libxxhash-dev
   xvfb xauth
 )
 # Node.js (for the Khronos glTF validator): only from Debian when the machine has none of its own.

@@ -7,11 +7,15 @@
 #include "app/glfw_input.h"
 #include "app/splash_screen.h"
 #include "app/image_io.h"
+#include "app/progress_line.h"
+#include "app/startup_profile.h"
 #include "app/options.h"
 #include "app/scene_factory.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
 #include "gl/objects.h"
+#include "gl/program.h"
+#include "gl/program_cache.h"
 #include "gl/readback.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
@@ -56,6 +60,7 @@ struct RunContext {
   platform::GlContext& ctx;
   gl::GlCaps caps;
   std::string backend;
+  StartupProfile& startup;
 };
 
 void baseState(const RunContext& rc, long frames, nlohmann::json& j) {
@@ -95,7 +100,7 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
     std::fprintf(stderr, "terranaut: %s\n", err.c_str());
     return kExitAsset;
   }
-  if (rc.opt.bench) std::cout << scene.benchReport(frames) << std::flush;
+  if (rc.opt.bench) std::cout << rc.startup.json().dump() << "\n" << scene.benchReport(frames) << std::flush;
   if (!rc.opt.dumpState.empty()) {
     nlohmann::json j;
     baseState(rc, frames, j);
@@ -116,13 +121,17 @@ int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   input.cursorCaptured = true; // scripted mouse deltas always steer the camera
   std::string trace;
   const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress(frames, frames > 1 && ProgressLine::stderrIsTerminal());
+  rc.startup.mark("first frame");
   for (long f = 0; f < frames; ++f) {
     if (script) script->apply(static_cast<std::uint64_t>(f), input);
     scene.step(input, FixedTimestep::kDt);
     input.endFrame();
     scene.render(size);
     scene.drawHud(0.0);
+    if (f == 0) rc.startup.finish();
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(f), scene);
+    progress.update(f + 1);
   }
   glFinish();
   // Wall time is reported (smoke tables), never fed to the simulation.
@@ -144,6 +153,7 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   const auto start = std::chrono::steady_clock::now();
   long rendered = 0;
   double lastMs = 0.0;
+  rc.startup.mark("first frame");
   while (!rc.ctx.shouldClose()) {
     glfwPollEvents();
     glm::ivec2 resized;
@@ -168,6 +178,7 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     glBlitNamedFramebuffer(readFbo.id(), 0, 0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     lastMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     rc.ctx.swapBuffers();
+    if (rendered == 0) rc.startup.finish();
     ++rendered;
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(frame), scene);
     if (rc.opt.frames && frame >= *rc.opt.frames) break;
@@ -181,6 +192,8 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
 } // namespace
 
 int runApp(int argc, const char* const* argv) {
+  StartupProfile startup;
+  startup.mark("options and script");
   OptionsResult parsed = parseOptions(argc, argv);
   if (!parsed.ok()) {
     std::fprintf(stderr, "terranaut: %s (see --help)\n", parsed.error.c_str());
@@ -223,12 +236,13 @@ int runApp(int argc, const char* const* argv) {
   req.size = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
   req.debug = !opt.noDebug;
   platform::ContextError cerr;
+  startup.mark("GL context");
   auto ctx = platform::createContext(req, cerr);
   if (!ctx) {
     std::fprintf(stderr, "terranaut: no usable GL context\n");
     return cerr.exitCode ? cerr.exitCode : kExitGl;
   }
-  RunContext rc{opt, *ctx, gl::queryCaps(), platform::backendName(ctx->backend())};
+  RunContext rc{opt, *ctx, gl::queryCaps(), platform::backendName(ctx->backend()), startup};
   if (opt.glInfo) {
     std::cout << gl::capsToJson(rc.caps, rc.backend) << "\n";
     return kExitOk;
@@ -240,16 +254,31 @@ int runApp(int argc, const char* const* argv) {
   const bool windowed = ctx->hasWindow() && !opt.headless;
   glm::ivec2 size = windowed ? ctx->framebufferSize() : req.size;
   if (opt.bench && !opt.size) size = {640, 360};
+  startup.setExact(opt.bench);
+  // Program binaries from the last start (gl/program_cache.h); the directory is made on first store.
+  gl::ProgramCache programCache(gl::ProgramCache::defaultDirectory());
+  gl::ScopedActiveProgramCache activeCache(programCache);
   std::unique_ptr<Scene> scene;
   try {
     SceneContext sc{opt, *shaders, rc.caps, rc.backend, size, windowed};
     std::unique_ptr<SplashScreen> splash;
-    if (windowed) {
-      splash = std::make_unique<SplashScreen>(*ctx, size);
-      sc.progress = [&splash](float p, const char* label) { splash->show(p, label); };
-      sc.progress(0.05f, "Generating the planet");
-    }
+    if (windowed) splash = std::make_unique<SplashScreen>(*ctx, size);
+    sc.progress = [&splash, &startup](float p, const char* label) {
+      startup.mark(label);
+      if (splash) splash->show(p, label);
+    };
+    sc.progress(0.05f, "Generating the planet");
+    gl::ProgramBatch batch; // statuses checked together: the driver may compile them in parallel
     scene = makeScene(sc);
+    startup.mark("shader status checks");
+    batch.finish();
+    startup.setCacheInfo({{"directory", programCache.directory().string()},
+                          {"enabled", programCache.enabled()},
+                          {"hits", programCache.stats().hits},
+                          {"misses", programCache.stats().misses},
+                          {"rejected", programCache.stats().rejected},
+                          {"stored", programCache.stats().stored},
+                          {"parallel_compile", batch.parallel()}});
   } catch (const gl::ShaderError& e) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;

@@ -1,10 +1,40 @@
-// Program implementation: compile each stage, attach, link, report remapped logs.
+// Program implementation: load every stage, try the binary cache, else compile, attach and link;
+// check the statuses now or, inside a ProgramBatch on a parallel-compiling driver, later.
 #include "gl/program.h"
 
 #include "gl/object_label.h"
+#include "gl/program_cache.h"
+
+#include <chrono>
+#include <cstring>
 
 namespace terranaut::gl {
+
+struct PendingLink {
+  GLuint program = 0; // owned by the Program; the batch only holds a weak_ptr to this
+  std::vector<GLuint> shaders;
+  std::vector<ShaderSource> sources;
+  std::vector<std::string> paths;
+  std::string key; // cache key, empty when no cache is active
+  bool compute = false;
+  bool done = false;
+  std::string error; // set when the check failed (thrown again on every later use)
+  std::array<GLint, 3> local{1, 1, 1};
+};
+
 namespace {
+
+ProgramBatch* g_batch = nullptr;
+std::vector<std::weak_ptr<PendingLink>> g_pending; // links deferred by the active batch
+ProgramBuildStats g_stats;
+
+struct ScopedBuildTimer {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  ~ScopedBuildTimer() {
+    g_stats.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+};
+
 std::string shaderLog(GLuint s) {
   GLint len = 0;
   glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
@@ -12,51 +42,131 @@ std::string shaderLog(GLuint s) {
   glGetShaderInfoLog(s, len, nullptr, log.data());
   return log.c_str();
 }
+
+bool hasParallelCompile() {
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (e && (std::strcmp(e, "GL_KHR_parallel_shader_compile") == 0 ||
+              std::strcmp(e, "GL_ARB_parallel_shader_compile") == 0))
+      return true;
+  }
+  return false;
+}
+
+// The blocking half: statuses, logs, the cache store and the work-group size. Sets link.error and
+// throws on failure; the shaders are deleted either way.
+void finishLink(PendingLink& link) {
+  ScopedBuildTimer timer;
+  const GLuint program = link.program;
+  link.done = true;
+  auto cleanup = [&] {
+    for (GLuint s : link.shaders) {
+      glDetachShader(program, s);
+      glDeleteShader(s);
+    }
+    link.shaders.clear();
+  };
+  for (std::size_t i = 0; i < link.shaders.size(); ++i) {
+    GLint ok = 0;
+    glGetShaderiv(link.shaders[i], GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      link.error = "shader compile failed: " + link.paths[i] + "\n" +
+                   remapShaderLog(shaderLog(link.shaders[i]), link.sources[i].files);
+      cleanup();
+      throw ShaderError(link.error);
+    }
+  }
+  cleanup();
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(len > 1 ? len : 1), '\0');
+    glGetProgramInfoLog(program, len, nullptr, log.data());
+    std::string files;
+    for (const auto& p : link.paths)
+      files += (files.empty() ? "" : ", ") + p;
+    link.error = "program link failed (" + files + "):\n" + std::string(log.c_str());
+    throw ShaderError(link.error);
+  }
+  if (ProgramCache* cache = activeProgramCache(); cache && !link.key.empty())
+    cache->store(link.key, program);
+  if (link.compute)
+    glGetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, link.local.data());
+  link.sources.clear();
+}
+
 } // namespace
 
 Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& stages,
                  const std::vector<std::string>& defines, std::string_view label) {
-  std::vector<GLuint> shaders;
-  auto cleanup = [&] {
-    for (GLuint s : shaders) glDeleteShader(s);
-  };
-  std::string allFiles;
+  ScopedBuildTimer timer;
+  ++g_stats.programs;
+  auto link = std::make_shared<PendingLink>();
+  std::vector<std::pair<GLenum, std::string>> keyed;
   for (const auto& st : stages) {
-    ShaderSource src = loader.load(st.path, defines);
-    GLuint s = glCreateShader(st.type);
-    shaders.push_back(s);
-    const char* text = src.text.c_str();
-    glShaderSource(s, 1, &text, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      std::string log = remapShaderLog(shaderLog(s), src.files);
-      cleanup();
-      throw ShaderError("shader compile failed: " + st.path + "\n" + log);
-    }
-    allFiles += (allFiles.empty() ? "" : ", ") + st.path;
+    link->sources.push_back(loader.load(st.path, defines));
+    link->paths.push_back(st.path);
+    link->compute = link->compute || st.type == GL_COMPUTE_SHADER;
+    keyed.emplace_back(st.type, link->sources.back().text);
   }
+  ProgramCache* cache = activeProgramCache();
+  if (cache && cache->enabled())
+    link->key = ProgramCache::key(keyed);
+
   id_ = glCreateProgram();
   detail::countCreate();
-  for (GLuint s : shaders) glAttachShader(id_, s);
+  labelObject(GL_PROGRAM, id_, label);
+  if (!link->key.empty()) {
+    if (cache->load(link->key, id_)) {
+      if (link->compute)
+        glGetProgramiv(id_, GL_COMPUTE_WORK_GROUP_SIZE, local_.data());
+      return;
+    }
+    // A refused binary leaves the program unlinked; a fresh name links from source cleanly.
+    glDeleteProgram(id_);
+    id_ = glCreateProgram();
+    labelObject(GL_PROGRAM, id_, label);
+    glProgramParameteri(id_, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+  }
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    GLuint s = glCreateShader(stages[i].type);
+    link->shaders.push_back(s);
+    const char* text = link->sources[i].text.c_str();
+    glShaderSource(s, 1, &text, nullptr);
+    glCompileShader(s);
+    glAttachShader(id_, s);
+  }
+  // Linking with a failed stage only sets the link status: the compile log is reported first.
   glLinkProgram(id_);
-  for (GLuint s : shaders) glDetachShader(id_, s);
-  cleanup();
-  GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint len = 0;
-    glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<size_t>(len > 1 ? len : 1), '\0');
-    glGetProgramInfoLog(id_, len, nullptr, log.data());
+  link->program = id_;
+  if (g_batch && g_batch->parallel_) {
+    ++g_batch->deferred_;
+    g_pending.push_back(link);
+    pending_ = std::move(link);
+    return;
+  }
+  try {
+    finishLink(*link);
+  } catch (...) {
     glDeleteProgram(std::exchange(id_, 0));
     detail::countDestroy();
-    throw ShaderError("program link failed (" + allFiles + "):\n" + std::string(log.c_str()));
+    throw;
   }
-  labelObject(GL_PROGRAM, id_, label);
-  for (const auto& st : stages)
-    if (st.type == GL_COMPUTE_SHADER) glGetProgramiv(id_, GL_COMPUTE_WORK_GROUP_SIZE, local_.data());
+  local_ = link->local;
+}
+
+void Program::resolve() const {
+  PendingLink& link = *pending_;
+  if (!link.done)
+    finishLink(link); // throws on failure
+  if (!link.error.empty())
+    throw ShaderError(link.error);
+  local_ = link.local;
+  pending_.reset();
 }
 
 Program::~Program() {
@@ -64,6 +174,9 @@ Program::~Program() {
     glDeleteProgram(id_);
     detail::countDestroy();
   }
+  if (pending_)
+    for (GLuint s : pending_->shaders)
+      glDeleteShader(s);
 }
 
 Program& Program::operator=(Program&& o) noexcept {
@@ -71,13 +184,44 @@ Program& Program::operator=(Program&& o) noexcept {
     this->~Program();
     id_ = std::exchange(o.id_, 0);
     local_ = o.local_;
+    pending_ = std::move(o.pending_);
   }
   return *this;
 }
 
 void Program::dispatchCovering(int x, int y, int z) const {
+  if (pending_)
+    resolve();
   auto div = [](int a, int b) { return static_cast<GLuint>((a + b - 1) / b); };
   glDispatchCompute(div(x, local_[0]), div(y, local_[1]), div(z, local_[2]));
+}
+
+ProgramBatch::ProgramBatch() : parallel_(hasParallelCompile()) {
+  g_batch = this;
+  g_pending.clear();
+}
+
+ProgramBatch::~ProgramBatch() {
+  try {
+    finish();
+  } catch (const ShaderError&) {
+    // the failed program throws again when it is used
+  }
+  g_batch = nullptr;
+}
+
+void ProgramBatch::finish() {
+  auto pending = std::move(g_pending);
+  g_pending.clear();
+  for (auto& weak : pending) {
+    auto link = weak.lock();
+    if (link && !link->done)
+      finishLink(*link); // throws the first failure
+  }
+}
+
+const ProgramBuildStats& programBuildStats() {
+  return g_stats;
 }
 
 } // namespace terranaut::gl
