@@ -5,6 +5,7 @@
 #define EXPOSURE_LAYOUT_GLSL
 const int kHistogramBins = 256;
 const int kMinLog2Lum = -10;
+const int kHistogramTexelsPerThread = 4; // per axis: each histogram thread bins 4x4 pixels
 
 struct ExposureState {
   float exposure;       // what the composite multiplies HDR by

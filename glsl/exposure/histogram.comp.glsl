@@ -1,6 +1,10 @@
 #version 450 core
-// Auto-exposure 1/2: log-luminance histogram of the lit HDR. 16x16 groups so each of the 256 threads
-// owns one bin when flushing the shared-memory histogram into the global one.
+// Auto-exposure 1/2: log-luminance histogram of the lit HDR. A 16x16 group covers a tile of
+// (16 * kHistogramTexelsPerThread)^2 pixels: each thread walks its pixels with a 16-pixel stride (so
+// neighbouring threads read neighbouring texels) and merges runs of equal bins in registers before
+// touching shared memory. Sky and flat ground give long runs, so shared-atomic contention drops
+// several-fold and the per-group flush of 256 global atomics happens 16x less often than with one
+// pixel per thread. Counts are integers: the result is the same histogram whatever the order.
 #include "exposure/exposure_layout.glsl"
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(binding = 0) uniform sampler2D uHdr;
@@ -11,8 +15,23 @@ void main() {
   uint li = gl_LocalInvocationIndex;
   sBins[li] = 0u;
   barrier();
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  if (all(lessThan(p, textureSize(uHdr, 0)))) atomicAdd(sBins[luminanceBin(texelFetch(uHdr, p, 0).rgb)], 1u);
+  const ivec2 size = textureSize(uHdr, 0);
+  const ivec2 tile = ivec2(gl_WorkGroupID.xy) * (16 * kHistogramTexelsPerThread) + ivec2(gl_LocalInvocationID.xy);
+  uint runBin = 0u, runCount = 0u;
+  for (int j = 0; j < kHistogramTexelsPerThread; ++j) {
+    for (int i = 0; i < kHistogramTexelsPerThread; ++i) {
+      const ivec2 p = tile + 16 * ivec2(i, j);
+      if (any(greaterThanEqual(p, size))) continue;
+      const uint b = luminanceBin(texelFetch(uHdr, p, 0).rgb);
+      if (b != runBin && runCount != 0u) {
+        atomicAdd(sBins[runBin], runCount);
+        runCount = 0u;
+      }
+      runBin = b;
+      ++runCount;
+    }
+  }
+  if (runCount != 0u) atomicAdd(sBins[runBin], runCount);
   barrier();
   uint n = sBins[li];
   if (n != 0u) atomicAdd(bins[li], n);

@@ -57,7 +57,8 @@ ExposureData AutoExposurePass::addToGraph(rg::RenderGraph& graph, rg::TextureHan
         glBindTextureUnit(0, res.texture(d.hdr));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buf);
         const auto& desc = res.desc(d.hdr);
-        histogramProg_.dispatchCovering(desc.width, desc.height);
+        const auto perThread = [](int n) { return (n + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread; };
+        histogramProg_.dispatchCovering(perThread(desc.width), perThread(desc.height));
       });
 
   struct AdaptData {

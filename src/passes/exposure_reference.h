@@ -9,6 +9,9 @@ namespace terranaut::passes {
 
 inline constexpr int kHistogramBins = 256;
 inline constexpr int kMinLog2Lum = -10; // bin 0 starts at 2^-10; 16 bins per octave up to 2^6
+// Pixels per histogram thread, per axis (glsl/exposure/histogram.comp.glsl): the dispatch covers
+// the image divided by this.
+inline constexpr int kHistogramTexelsPerThread = 4;
 
 // std430 mirror of ExposureState in glsl/exposure/exposure_layout.glsl.
 struct ExposureState {

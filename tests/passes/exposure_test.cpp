@@ -2,6 +2,8 @@
 // the CPU one, and the renderer's exposure converges within the frame count tau predicts.
 #include "lighting_scene.h"
 
+#include "common/test_paths.h"
+
 #include "passes/exposure_pass.h"
 #include "passes/exposure_reference.h"
 #include "render_graph/gl_backend.h"
@@ -10,7 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <regex>
+#include <sstream>
 
 namespace terranaut::testing {
 namespace {
@@ -43,17 +48,25 @@ TEST(ExposureReference, ConvergenceFrameCountMatchesIteration) {
   }
 }
 
-TEST(AutoExposureGpu, HistogramEqualsCpuReferenceBinForBin) {
-  REQUIRE_GL();
-  constexpr int kW = 203, kH = 117; // not multiples of the 16x16 group: edge groups are partial
+// Each histogram thread bins several texels and merges runs of equal bins (histogram.comp.glsl):
+// random texels (runs of one) and flat 8x8 blocks (long runs, crossing thread strides) must both give
+// the CPU histogram exactly. The size is not a multiple of the group's tile: edge groups are partial.
+enum class HistogramImage { RandomTexels, FlatBlocks };
+
+void expectGpuHistogramEqualsCpu(HistogramImage kind) {
+  constexpr int kW = 203, kH = 117;
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> logLum(-12.0f, 8.0f), tint(0.2f, 1.0f);
   std::vector<std::uint16_t> half(kW * kH * 4);
   std::vector<float> values(kW * kH * 4);
+  std::vector<float> blockLum((kW / 8 + 1) * (kH / 8 + 1));
+  for (float& l : blockLum) l = std::exp2(logLum(rng));
   for (int i = 0; i < kW * kH; ++i) {
-    const float l = (i % 37 == 0) ? 0.0f : std::exp2(logLum(rng));
+    const int x = i % kW, y = i / kW;
+    float l = (i % 37 == 0) ? 0.0f : std::exp2(logLum(rng));
+    if (kind == HistogramImage::FlatBlocks) l = blockLum[(y / 8) * (kW / 8 + 1) + x / 8];
     for (int c = 0; c < 3; ++c) {
-      half[i * 4 + c] = glm::packHalf1x16(l * tint(rng));
+      half[i * 4 + c] = glm::packHalf1x16(kind == HistogramImage::FlatBlocks ? l : l * tint(rng));
       values[i * 4 + c] = glm::unpackHalf1x16(half[i * 4 + c]); // what the GPU will see
     }
     half[i * 4 + 3] = glm::packHalf1x16(1.0f);
@@ -90,6 +103,34 @@ TEST(AutoExposureGpu, HistogramEqualsCpuReferenceBinForBin) {
   EXPECT_NEAR(st.exposure, adaptExposure(1.5f, target, settings.dt, settings.metering.tau), 1e-4f);
   EXPECT_EQ(st.frames, 1u);
   EXPECT_NO_GL_ERRORS();
+}
+
+TEST(AutoExposureGpu, HistogramEqualsCpuReferenceBinForBin) {
+  REQUIRE_GL();
+  expectGpuHistogramEqualsCpu(HistogramImage::RandomTexels);
+}
+
+TEST(AutoExposureGpu, HistogramWithLongRunsEqualsCpuReference) {
+  REQUIRE_GL();
+  expectGpuHistogramEqualsCpu(HistogramImage::FlatBlocks);
+}
+
+// The per-thread texel count is written in GLSL (exposure_layout.glsl) and mirrored in C++ for the
+// dispatch size: the two must agree, or part of the image goes unmetered.
+TEST(ExposureReference, LayoutConstantsMatchTheGlslInclude) {
+  std::ifstream f(sourceDir() / "glsl/exposure/exposure_layout.glsl");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string glsl = ss.str();
+  auto constant = [&](const std::string& name) {
+    std::smatch m;
+    const bool found = std::regex_search(glsl, m, std::regex("const int " + name + R"(\s*=\s*(-?\d+);)"));
+    EXPECT_TRUE(found) << name;
+    return found ? std::stoi(m[1]) : 0;
+  };
+  EXPECT_EQ(constant("kHistogramBins"), kHistogramBins);
+  EXPECT_EQ(constant("kMinLog2Lum"), kMinLog2Lum);
+  EXPECT_EQ(constant("kHistogramTexelsPerThread"), kHistogramTexelsPerThread);
 }
 
 TEST(AutoExposureGpu, FixedExposureLocks) {
