@@ -27,9 +27,13 @@ inline std::int32_t floorToInt(float v) {
   return (v < static_cast<float>(i)) ? i - 1 : i;
 }
 
-inline float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+inline float fade(float t) {
+  return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
+}
 
-inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
+inline float lerp(float a, float b, float t) {
+  return a + (b - a) * t;
+}
 
 // Ken Perlin's improved-noise gradients (12 cube-edge directions, 4 repeated), as a table: the branchy
 // selection it replaces was most of the generation time.
@@ -42,7 +46,8 @@ constexpr Gradients makeGradients() {
     float gu[3] = {0, 0, 0}, gv[3] = {0, 0, 0};
     gu[k < 8 ? 0 : 1] = (k & 1) ? -1.0f : 1.0f;
     gv[k < 4 ? 1 : (k == 12 || k == 14 ? 0 : 2)] = (k & 2) ? -1.0f : 1.0f;
-    for (int a = 0; a < 3; ++a) t.g[k][a] = gu[a] + gv[a];
+    for (int a = 0; a < 3; ++a)
+      t.g[k][a] = gu[a] + gv[a];
   }
   return t;
 }
@@ -97,6 +102,49 @@ float gradientNoise(glm::vec3 p, std::uint32_t seed) {
   const float x00 = lerp(n000, n100, u), x10 = lerp(n010, n110, u);
   const float x01 = lerp(n001, n101, u), x11 = lerp(n011, n111, u);
   return lerp(lerp(x00, x10, v), lerp(x01, x11, v), w);
+}
+
+NoiseLine::NoiseLine(float y, float z, std::uint32_t seed) {
+  const std::int32_t iy = floorToInt(y), iz = floorToInt(z);
+  fy_ = y - static_cast<float>(iy);
+  fz_ = z - static_cast<float>(iz);
+  v_ = fade(fy_);
+  w_ = fade(fz_);
+  gy_ = fy_ - 1.0f;
+  gz_ = fz_ - 1.0f;
+  h00_ = partialHash(iy, iz, seed);
+  h10_ = partialHash(iy + 1, iz, seed);
+  h01_ = partialHash(iy, iz + 1, seed);
+  h11_ = partialHash(iy + 1, iz + 1, seed);
+}
+
+float NoiseLine::at(float x) {
+  const std::int32_t ix = floorToInt(x);
+  if (!cached_ || ix != cellX_) {
+    cellX_ = ix;
+    cached_ = true;
+    const std::uint32_t hs[4] = {h00_, h10_, h01_, h11_};
+    for (int k = 0; k < 4; ++k) {
+      g_[2 * k] = kGradients.g[finishHash(hs[k], ix) & 15u];
+      g_[2 * k + 1] = kGradients.g[finishHash(hs[k], ix + 1) & 15u];
+    }
+  }
+  // Same operations in the same order as gradientNoise (grad() then the trilinear lerps).
+  const float fx = x - static_cast<float>(ix);
+  const float u = fade(fx);
+  const float gx = fx - 1.0f;
+  auto dot3 = [](const float* g, float a, float b, float c) { return g[0] * a + g[1] * b + g[2] * c; };
+  const float n000 = dot3(g_[0], fx, fy_, fz_);
+  const float n100 = dot3(g_[1], gx, fy_, fz_);
+  const float n010 = dot3(g_[2], fx, gy_, fz_);
+  const float n110 = dot3(g_[3], gx, gy_, fz_);
+  const float n001 = dot3(g_[4], fx, fy_, gz_);
+  const float n101 = dot3(g_[5], gx, fy_, gz_);
+  const float n011 = dot3(g_[6], fx, gy_, gz_);
+  const float n111 = dot3(g_[7], gx, gy_, gz_);
+  const float x00 = lerp(n000, n100, u), x10 = lerp(n010, n110, u);
+  const float x01 = lerp(n001, n101, u), x11 = lerp(n011, n111, u);
+  return lerp(lerp(x00, x10, v_), lerp(x01, x11, v_), w_);
 }
 
 float fbm(glm::vec3 p, int octaves, float lacunarity, float gain, std::uint32_t seed) {

@@ -26,4 +26,22 @@ float fbm(glm::vec3 p, int octaves, float lacunarity, float gain, std::uint32_t 
 // Musgrave-style ridged multifractal in [0, 1]: sharp crests where the base noise crosses zero.
 float ridged(glm::vec3 p, int octaves, float lacunarity, float gain, std::uint32_t seed);
 
+// gradientNoise along a line of constant (y, z), bit-identical to gradientNoise(vec3(x, y, z), seed):
+// the y/z lattice terms are computed once per line and the eight corner gradients once per lattice
+// cell crossed, so a row of samples pays for the hashes only where the lattice changes (generation
+// evaluates every noise layer row by row; see planet_density.cpp).
+class NoiseLine {
+public:
+  NoiseLine() = default;
+  NoiseLine(float y, float z, std::uint32_t seed);
+  float at(float x); // not const: caches the corner gradients of the last lattice cell
+
+private:
+  float fy_ = 0, fz_ = 0, gy_ = 0, gz_ = 0, v_ = 0, w_ = 0;
+  std::uint32_t h00_ = 0, h10_ = 0, h01_ = 0, h11_ = 0;
+  std::int32_t cellX_ = 0;
+  bool cached_ = false;
+  const float* g_[8] = {};
+};
+
 } // namespace terranaut::planet

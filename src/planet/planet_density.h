@@ -11,10 +11,10 @@
 
 namespace terranaut::planet {
 
-inline constexpr float kPlanetRadius = 20.0f;   // world units
+inline constexpr float kPlanetRadius = 20.0f;     // world units
 inline constexpr float kVolumeHalfExtent = 32.0f; // the volume spans [-32, 32]^3 whatever N is
-inline constexpr float kBorderDensity = 40.0f;  // outermost sample ring, forces a closed mesh
-inline constexpr std::uint64_t kDefaultSeed = 1; // the planet generate() builds unless told otherwise
+inline constexpr float kBorderDensity = 40.0f;    // outermost sample ring, forces a closed mesh
+inline constexpr std::uint64_t kDefaultSeed = 1;  // the planet generate() builds unless told otherwise
 
 // Integer box of sample indices, inclusive min, exclusive max. Empty when any max <= min.
 struct DirtyBox {
@@ -36,7 +36,10 @@ public:
 
   explicit PlanetDensity(int n = 64); // throws std::invalid_argument outside [kMinGrid, kMaxGrid]
 
-  void generate(std::uint64_t seed);
+  // threads = 0 uses every hardware thread; the bytes are the same for any thread count.
+  void generate(std::uint64_t seed, int threads = 0);
+  // The single-threaded per-sample evaluation generate() is an optimisation of (test oracle: same bytes).
+  void generateReference(std::uint64_t seed);
   // Sphere brush with smoothstep falloff. strength > 0 adds material (density goes down).
   // Returns false (field untouched) for non-finite arguments or radius <= 0.
   bool edit(glm::vec3 center, float radius, float strength);
@@ -66,7 +69,9 @@ public:
 
 private:
   std::size_t index(int x, int y, int z) const {
-    return static_cast<std::size_t>(x) + static_cast<std::size_t>(n_) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(n_) * static_cast<std::size_t>(z));
+    return static_cast<std::size_t>(x) +
+           static_cast<std::size_t>(n_) *
+               (static_cast<std::size_t>(y) + static_cast<std::size_t>(n_) * static_cast<std::size_t>(z));
   }
   int n_;
   float cell_;

@@ -1,5 +1,5 @@
-// Planet CPU benchmarks: generate, brush edits at radii 2/4/8 cells, raycast and the CPU marcher,
-// each at N = 64/128/256.
+// Planet CPU benchmarks: generate (threads 1/2/all, and the per-sample reference), brush edits at radii 2/4/8
+// cells, raycast and the CPU marcher, each at N = 64/128/256.
 #include "planet/cpu_marcher.h"
 #include "planet/planet_density.h"
 
@@ -25,15 +25,30 @@ const PlanetDensity& planet(int n) {
   return *slot;
 }
 
+// Row-cached noise over std::jthread z-slabs (args: N, threads; 0 = every hardware thread).
 void BM_PlanetGenerate(benchmark::State& state) {
   PlanetDensity d(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
   for (auto _ : state) {
-    d.generate(kSeed);
+    d.generate(kSeed, threads);
     benchmark::DoNotOptimize(d.data().data());
   }
   state.counters["samples"] = static_cast<double>(d.data().size());
 }
-BENCHMARK(BM_PlanetGenerate)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanetGenerate)
+    ->ArgsProduct({{64, 128, 256}, {1, 2, 0}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond);
+
+// The per-sample single-threaded evaluation generate() must reproduce bit for bit (the old generator).
+void BM_PlanetGenerateReference(benchmark::State& state) {
+  PlanetDensity d(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    d.generateReference(kSeed);
+    benchmark::DoNotOptimize(d.data().data());
+  }
+}
+BENCHMARK(BM_PlanetGenerateReference)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
 
 // Alternating add / carve at the same spot on the surface, so the field stays put across iterations.
 void BM_PlanetEdit(benchmark::State& state) {
@@ -47,7 +62,10 @@ void BM_PlanetEdit(benchmark::State& state) {
     sign = -sign;
   }
 }
-BENCHMARK(BM_PlanetEdit)->ArgsProduct({{64, 128, 256}, {2, 4, 8}})->ArgNames({"N", "radiusCells"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanetEdit)
+    ->ArgsProduct({{64, 128, 256}, {2, 4, 8}})
+    ->ArgNames({"N", "radiusCells"})
+    ->Unit(benchmark::kMicrosecond);
 
 // Rays from a ring of viewpoints outside the volume toward the planet centre (camera aim / grounding).
 void BM_PlanetRaycast(benchmark::State& state) {
@@ -60,7 +78,8 @@ void BM_PlanetRaycast(benchmark::State& state) {
     hits += hit.has_value();
     benchmark::DoNotOptimize(hit);
   }
-  state.counters["hitRate"] = benchmark::Counter(static_cast<double>(hits) / static_cast<double>(std::max(i, 1)));
+  state.counters["hitRate"] =
+      benchmark::Counter(static_cast<double>(hits) / static_cast<double>(std::max(i, 1)));
 }
 BENCHMARK(BM_PlanetRaycast)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond);
 

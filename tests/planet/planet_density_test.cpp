@@ -15,7 +15,8 @@ namespace {
 std::uint64_t fnv1a(const std::vector<float>& v) {
   std::uint64_t h = 0xCBF29CE484222325ull;
   const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
-  for (std::size_t i = 0; i < v.size() * sizeof(float); ++i) h = (h ^ bytes[i]) * 0x100000001B3ull;
+  for (std::size_t i = 0; i < v.size() * sizeof(float); ++i)
+    h = (h ^ bytes[i]) * 0x100000001B3ull;
   return h;
 }
 
@@ -33,9 +34,26 @@ TEST(PlanetDensity, SameSeedSameBytesOtherSeedOtherPlanet) {
   EXPECT_NE(fnv1a(a.data()), fnv1a(c.data()));
   // Another seed must change the relief broadly, not in a handful of samples.
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < a.data().size(); ++i) differing += a.data()[i] != c.data()[i];
+  for (std::size_t i = 0; i < a.data().size(); ++i)
+    differing += a.data()[i] != c.data()[i];
   EXPECT_GT(differing, a.data().size() / 2);
   EXPECT_EQ(a.seed(), 42u);
+}
+
+// Threaded row generation must give exactly the reference's bytes, whatever the thread count.
+TEST(PlanetDensity, ThreadedGenerationMatchesTheReferenceFor1And2And7Threads) {
+  for (const auto& [n, seed] : {std::pair{64, std::uint64_t{1}}, std::pair{45, std::uint64_t{987654321}}}) {
+    PlanetDensity reference(n);
+    reference.generateReference(seed);
+    for (int threads : {1, 2, 7}) {
+      PlanetDensity d(n);
+      d.generate(seed, threads);
+      ASSERT_EQ(0, std::memcmp(reference.data().data(), d.data().data(), d.data().size() * sizeof(float)))
+          << "n=" << n << " threads=" << threads;
+      EXPECT_EQ(d.seed(), seed);
+      EXPECT_EQ(d.dirty().max, glm::ivec3(n));
+    }
+  }
 }
 
 TEST(PlanetDensity, GenerateHasSolidCoreAirOutsideAndForcedBorderRing) {
@@ -49,10 +67,11 @@ TEST(PlanetDensity, GenerateHasSolidCoreAirOutsideAndForcedBorderRing) {
           ASSERT_EQ(d.at(x, y, z), kBorderDensity) << x << "," << y << "," << z;
         }
       }
-  EXPECT_LT(d.sampleDensity(glm::vec3(0.0f)), 0.0f);             // solid core
+  EXPECT_LT(d.sampleDensity(glm::vec3(0.0f)), 0.0f);              // solid core
   EXPECT_LT(d.sampleDensity(glm::vec3(0.0f, 12.0f, 0.0f)), 0.0f); // well below any valley
   EXPECT_GT(d.sampleDensity(glm::vec3(0.0f, 0.0f, 31.0f)), 0.0f); // above the island shell
-  for (float v : d.data()) ASSERT_TRUE(std::isfinite(v));
+  for (float v : d.data())
+    ASSERT_TRUE(std::isfinite(v));
   EXPECT_TRUE(d.isDirty());
   EXPECT_EQ(d.dirty().min, glm::ivec3(0));
   EXPECT_EQ(d.dirty().max, glm::ivec3(n));
@@ -68,7 +87,8 @@ TEST(PlanetDensity, SurfaceReliefIsWalkableScale) {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   for (int i = 0; i < 400; ++i) {
     glm::vec3 dir(u(rng), u(rng), u(rng));
-    if (glm::length(dir) < 0.1f) continue;
+    if (glm::length(dir) < 0.1f)
+      continue;
     dir = glm::normalize(dir);
     const auto hit = d.raycast(dir * 31.5f, -dir, 40.0f);
     ASSERT_TRUE(hit.has_value());
@@ -129,7 +149,8 @@ TEST(PlanetDensity, AddThenCarveOfEqualStrengthRestores) {
     ASSERT_TRUE(d.edit(c, r, -s));
   }
   float worst = 0.0f;
-  for (std::size_t i = 0; i < before.size(); ++i) worst = std::max(worst, std::abs(d.data()[i] - before[i]));
+  for (std::size_t i = 0; i < before.size(); ++i)
+    worst = std::max(worst, std::abs(d.data()[i] - before[i]));
   EXPECT_LE(worst, 1e-5f);
   EXPECT_TRUE(d.isDirty());
 }
@@ -154,7 +175,7 @@ TEST(PlanetDensity, EditAddsAndCarvesWithSmoothFalloff) {
 TEST(PlanetDensity, EditsAtTheBoundsNeverTouchTheOuterRing) {
   PlanetDensity d(40);
   d.generate(9);
-  const glm::vec3 spots[] = {{32, 0, 0}, {-32, 0, 0}, {0, 32, 0}, {0, -31.5f, 0}, {0, 0, 32},
+  const glm::vec3 spots[] = {{32, 0, 0},   {-32, 0, 0},    {0, 32, 0}, {0, -31.5f, 0}, {0, 0, 32},
                              {32, 32, 32}, {-32, -32, 32}, {40, 0, 0}, {30, -30, 5}};
   for (const glm::vec3& c : spots) {
     ASSERT_TRUE(d.edit(c, 10.0f, 100.0f));
@@ -198,7 +219,8 @@ TEST(PlanetDensity, DirtyBoxTracksTheUnionOfEdits) {
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
-        if (d.at(x, y, z) == base[x + n * (y + n * z)]) continue;
+        if (d.at(x, y, z) == base[x + n * (y + n * z)])
+          continue;
         changedMin = glm::min(changedMin, glm::ivec3(x, y, z));
         changedMax = glm::max(changedMax, glm::ivec3(x, y, z));
       }
@@ -225,7 +247,8 @@ TEST(PlanetDensity, SampleDensityIsTrilinearAndAirOutside) {
   const glm::vec3 slope(0.5f, -1.25f, 2.0f);
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) v[x + n * (y + n * z)] = glm::dot(slope, d.worldOf({x, y, z})) + 3.0f;
+      for (int x = 0; x < n; ++x)
+        v[x + n * (y + n * z)] = glm::dot(slope, d.worldOf({x, y, z})) + 3.0f;
   d.markAllDirty();
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-29.0f, 29.0f);
