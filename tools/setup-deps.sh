@@ -19,8 +19,10 @@ packages=(
 )
 # Node.js (for the Khronos glTF validator): only from Debian when the machine has none of its own.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
-# Installed packages print "ii <name>"; a missing one prints nothing (dpkg-query complains on stderr).
-installed=$(dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${packages[@]}" 2>/dev/null | awk '$1 == "ii" {print $2}' | sed 's/:.*//')
+# Installed packages print "ii <name>"; a missing one prints nothing (dpkg-query complains on stderr
+# and exits 1, which must not end the script under pipefail).
+installed=$({ dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${packages[@]}" 2>/dev/null || true; } |
+  awk '$1 == "ii" {print $2}' | sed 's/:.*//')
 missing=()
 for p in "${packages[@]}"; do
   grep -qxF "$p" <<<"$installed" || missing+=("$p")
