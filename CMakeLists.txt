@@ -33,6 +33,15 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+# Fuzz build: a separate build dir configured with clang++-14 and -DTERRANAUT_FUZZ=ON builds only the
+# libFuzzer harnesses (tests/fuzz/CMakeLists.txt; tools/fuzz.sh drives it), none of the game.
+option(TERRANAUT_FUZZ "Build only the libFuzzer harnesses (needs clang++-14)" OFF)
+if(TERRANAUT_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # --- glad 2: GL 4.6 core loader generated into the build tree (offline, reproducible) -------------
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 set(GLAD_EXTENSIONS

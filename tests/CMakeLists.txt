@@ -10,7 +10,7 @@ target_include_directories(terranaut_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(terranaut_testing PRIVATE ${TERRANAUT_WARNINGS})
 target_link_libraries(terranaut_testing PUBLIC terranaut_core GTest::gtest)
 
-foreach(module platform gl render_graph passes planet astronaut game app tools)
+foreach(module io platform gl render_graph passes planet astronaut game app tools)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(srcs)
     add_executable(test_${module} ${srcs})
@@ -33,7 +33,7 @@ if(BENCH_SOURCES)
 endif()
 
 # --- astronaut: glTF loader over the broken-file corpus under ASan + UBSan (owner: astronaut) ----
-file(GLOB ASTRONAUT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/astronaut/*.cpp)
+file(GLOB ASTRONAUT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/astronaut/*.cpp ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 add_executable(gltf_corpus_sanitized ${ASTRONAUT_LOADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/astronaut/corpus/corpus_main.cpp)
 target_include_directories(gltf_corpus_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(gltf_corpus_sanitized PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds everything with warnings as errors and runs every test (ctest: unit, GL on egl + osmesa,
-# screenshot goldens, end-to-end scripts, the sanitized glTF corpus, the glTF validator).
+# screenshot goldens, end-to-end scripts, the sanitized glTF corpus, the glTF validator, the fuzzers).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup-deps.sh"
@@ -14,3 +14,5 @@ cd "$root/build"
 ctest -j"$(nproc)" --output-on-failure --timeout 900
 # The GL unit tests again on the other headless backend (egl ran above).
 TERRANAUT_TEST_BACKEND=osmesa ctest -j"$(nproc)" --output-on-failure --timeout 900 -L "^(gl|passes)$"
+# The libFuzzer harnesses (tests/fuzz/, clang-14 ASan+UBSan build in build-fuzz/), about 60 s in all.
+"$root/tools/fuzz.sh"

@@ -1,6 +1,8 @@
 // Command-line parsing over one flag table (name, value name, help, setter); --help prints the table.
 #include "app/options.h"
 
+#include "io/message_text.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -23,11 +25,11 @@ template <typename T>
 std::string parseInt(std::string_view s, T& out, T lo, T hi) {
   T v{};
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range) return "number out of range '" + std::string(s) + "'";
+  if (ec == std::errc::result_out_of_range) return "number out of range " + io::quoteToken(s);
   if (ec != std::errc() || ptr != s.data() + s.size())
-    return "expected an integer, got '" + std::string(s) + "'";
+    return "expected an integer, got " + io::quoteToken(s);
   if (v < lo || v > hi)
-    return "'" + std::string(s) + "' is outside " + std::to_string(lo) + ".." + std::to_string(hi);
+    return io::quoteToken(s) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi);
   out = v;
   return {};
 }
@@ -42,7 +44,7 @@ std::string parseEnum(std::string_view s, E& out, const std::array<std::pair<std
     }
     choices += (choices.empty() ? "" : "|") + std::string(n);
   }
-  return "expected " + choices + ", got '" + std::string(s) + "'";
+  return "expected " + choices + ", got " + io::quoteToken(s);
 }
 
 std::string nonEmpty(std::string& out, std::string_view s) {
@@ -69,7 +71,7 @@ constexpr std::array<std::pair<std::string_view, AstronautFix>, 2> kFixes{
     {{"none", AstronautFix::None}, {"fbx2gltf", AstronautFix::Fbx2Gltf}}};
 
 std::string parseSize(Options& o, std::string_view s) {
-  const std::string bad = "expected WxH with 1.." + std::to_string(kMaxImageSize) + " each, got '" + std::string(s) + "'";
+  const std::string bad = "expected WxH with 1.." + std::to_string(kMaxImageSize) + " each, got " + io::quoteToken(s);
   size_t x = s.find('x');
   if (x == std::string_view::npos) return bad;
   Size size;
@@ -83,7 +85,7 @@ std::string parseTime(Options& o, std::string_view s) {
   float t = 0.0f;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), t);
   if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(t) || t < 0.0f)
-    return "expected a non-negative number of seconds, got '" + std::string(s) + "'";
+    return "expected a non-negative number of seconds, got " + io::quoteToken(s);
   o.time = t;
   return {};
 }
@@ -181,7 +183,7 @@ OptionsResult parseOptions(const std::vector<std::string>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     std::string_view arg = args[i];
     if (arg.size() < 3 || arg.substr(0, 2) != "--")
-      return fail("unexpected argument '" + std::string(arg) + "' (see --help)");
+      return fail("unexpected argument " + io::quoteToken(arg));
     std::string_view body = arg.substr(2);
     std::optional<std::string_view> inlineValue;
     if (size_t eq = body.find('='); eq != std::string_view::npos) {
@@ -189,7 +191,7 @@ OptionsResult parseOptions(const std::vector<std::string>& args) {
       body = body.substr(0, eq);
     }
     const FlagSpec* flag = findFlag(body);
-    if (!flag) return fail("unknown flag '--" + std::string(body) + "' (see --help)");
+    if (!flag) return fail("unknown flag " + io::quoteToken("--" + std::string(body)));
     const std::string flagName = "--" + std::string(flag->name);
     std::string_view value;
     if (flag->metavar.empty()) {

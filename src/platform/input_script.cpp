@@ -1,6 +1,8 @@
 // Input script parser and player. Errors name the source and line so a bad replay is fixed at once.
 #include "platform/input_script.h"
 
+#include "io/message_text.h"
+#include "io/safe_read.h"
 #include "platform/key_names.h"
 
 #include <algorithm>
@@ -39,59 +41,59 @@ std::optional<bool> parseDownUp(std::string_view s) {
   return std::nullopt;
 }
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+using io::quoteToken;
 
 // Parses one non-empty, comment-free line; returns an error text without the "file:line: " prefix.
 std::string parseLine(const std::vector<std::string_view>& w, ScriptEvent& ev) {
   long long frame = 0;
   auto [ptr, ec] = std::from_chars(w[0].data(), w[0].data() + w[0].size(), frame);
-  if (ec == std::errc::result_out_of_range) return "frame number out of range " + quoted(w[0]);
+  if (ec == std::errc::result_out_of_range) return "frame number out of range " + quoteToken(w[0]);
   if (ec != std::errc() || ptr != w[0].data() + w[0].size())
-    return "bad frame number " + quoted(w[0]) + " (expected a non-negative integer)";
-  if (frame < 0) return "negative frame " + std::string(w[0]);
+    return "bad frame number " + quoteToken(w[0]) + " (expected a non-negative integer)";
+  if (frame < 0) return "negative frame " + quoteToken(w[0]);
   ev.frame = static_cast<std::uint64_t>(frame);
   if (w.size() < 2) return "missing event after the frame (expected key, mouse, button or wheel)";
 
   auto expectCount = [&](size_t n, const char* usage) -> std::string {
     if (w.size() < n) return std::string("too few fields, expected '") + usage + "'";
-    if (w.size() > n) return "unexpected trailing text " + quoted(w[n]) + ", expected '" + usage + "'";
+    if (w.size() > n) return "unexpected trailing text " + quoteToken(w[n]) + ", expected '" + usage + "'";
     return {};
   };
   const std::string_view kind = w[1];
   if (kind == "key") {
     if (auto e = expectCount(4, "<frame> key <NAME> down|up"); !e.empty()) return e;
     auto key = keyFromName(w[2]);
-    if (!key) return "unknown key name " + quoted(w[2]) + " (GLFW names without GLFW_KEY_, e.g. W, SPACE, LEFT_SHIFT)";
+    if (!key) return "unknown key name " + quoteToken(w[2]) + " (GLFW names without GLFW_KEY_, e.g. W, SPACE, LEFT_SHIFT)";
     auto d = parseDownUp(w[3]);
-    if (!d) return "expected down or up, got " + quoted(w[3]);
+    if (!d) return "expected down or up, got " + quoteToken(w[3]);
     ev.type = ScriptEventType::Key;
     ev.key = *key;
     ev.down = *d;
   } else if (kind == "mouse") {
     if (auto e = expectCount(4, "<frame> mouse <dx> <dy>"); !e.empty()) return e;
     auto dx = parseFloat(w[2]);
-    if (!dx) return "bad number " + quoted(w[2]) + " for mouse dx";
+    if (!dx) return "bad number " + quoteToken(w[2]) + " for mouse dx";
     auto dy = parseFloat(w[3]);
-    if (!dy) return "bad number " + quoted(w[3]) + " for mouse dy";
+    if (!dy) return "bad number " + quoteToken(w[3]) + " for mouse dy";
     ev.type = ScriptEventType::Mouse;
     ev.delta = glm::vec2(*dx, *dy);
   } else if (kind == "button") {
     if (auto e = expectCount(4, "<frame> button left|right down|up"); !e.empty()) return e;
     if (w[2] == "left") ev.button = MouseButton::Left;
     else if (w[2] == "right") ev.button = MouseButton::Right;
-    else return "unknown button " + quoted(w[2]) + " (expected left or right)";
+    else return "unknown button " + quoteToken(w[2]) + " (expected left or right)";
     auto d = parseDownUp(w[3]);
-    if (!d) return "expected down or up, got " + quoted(w[3]);
+    if (!d) return "expected down or up, got " + quoteToken(w[3]);
     ev.type = ScriptEventType::Button;
     ev.down = *d;
   } else if (kind == "wheel") {
     if (auto e = expectCount(3, "<frame> wheel <steps>"); !e.empty()) return e;
     auto steps = parseFloat(w[2]);
-    if (!steps) return "bad number " + quoted(w[2]) + " for wheel steps";
+    if (!steps) return "bad number " + quoteToken(w[2]) + " for wheel steps";
     ev.type = ScriptEventType::Wheel;
     ev.wheel = *steps;
   } else {
-    return "unknown event " + quoted(kind) + " (expected key, mouse, button or wheel)";
+    return "unknown event " + quoteToken(kind) + " (expected key, mouse, button or wheel)";
   }
   return {};
 }
@@ -127,17 +129,15 @@ InputScriptResult parseInputScript(std::string_view text, std::string_view sourc
 }
 
 InputScriptResult loadInputScript(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
+  std::string text;
+  const io::ReadOutcome read = io::readRegularFile(path, kMaxInputScriptBytes, text);
+  if (!read.ok()) {
     InputScriptResult r;
     r.script.source = path.string();
-    r.error = path.string() + ": cannot read input script";
+    r.error = io::printable(path.string()) + ": cannot read input script: " + read.problem;
     return r;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseInputScript(ss.str(), path.string());
+  return parseInputScript(text, io::printable(path.string()));
 }
 
 std::size_t ScriptPlayer::apply(std::uint64_t frame, InputState& state) {

@@ -49,8 +49,12 @@ struct InputScriptResult {
   bool ok() const { return error.empty(); }
 };
 
+// Scripts are small (bench.txt is 2 KiB); a bigger file is refused before it is read.
+inline constexpr std::uint64_t kMaxInputScriptBytes = 16ull << 20;
+
 InputScriptResult parseInputScript(std::string_view text, std::string_view sourceName);
-// A file that cannot be read is an error "<path>: cannot read input script".
+// A file that cannot be read (missing, not a regular file, over kMaxInputScriptBytes) is an error
+// "<path>: cannot read input script: <why>".
 InputScriptResult loadInputScript(const std::filesystem::path& path);
 
 // Replays a script into an InputState. The player keeps a cursor: apply(f) applies every event with

@@ -147,10 +147,10 @@ TEST(Options, GridRange) {
 }
 
 TEST(Options, Errors) {
-  EXPECT_EQ(parseError({"--frobnicate"}), "unknown flag '--frobnicate' (see --help)");
-  EXPECT_EQ(parseError({"--frobnicate=3"}), "unknown flag '--frobnicate' (see --help)");
-  EXPECT_EQ(parseError({"frames"}), "unexpected argument 'frames' (see --help)");
-  EXPECT_EQ(parseError({"-h"}), "unexpected argument '-h' (see --help)");
+  EXPECT_EQ(parseError({"--frobnicate"}), "unknown flag '--frobnicate'");
+  EXPECT_EQ(parseError({"--frobnicate=3"}), "unknown flag '--frobnicate'");
+  EXPECT_EQ(parseError({"frames"}), "unexpected argument 'frames'");
+  EXPECT_EQ(parseError({"-h"}), "unexpected argument '-h'");
   EXPECT_EQ(parseError({"--frames"}), "--frames: missing value N");
   EXPECT_EQ(parseError({"--headless", "--screenshot"}), "--screenshot: missing value FILE.png");
   EXPECT_EQ(parseError({"--frames", "abc"}), "--frames: expected an integer, got 'abc'");
@@ -193,4 +193,13 @@ TEST(Options, HelpListsEveryFlag) {
   size_t wrapped = 0;
   for (size_t p = help.find("\n    "); p != std::string::npos; p = help.find("\n    ", p + 1)) ++wrapped;
   EXPECT_EQ(lines - wrapped, 2 + std::size(flags));
+}
+
+// Hostile argument text is escaped and cut in the one-line error (found by fuzz_options).
+TEST(Options, ErrorsQuoteHostileTextSafely) {
+  EXPECT_EQ(parseError({"--view-model", "m.glb", std::string("--c--dump-grap\x01", 15)}),
+            "unknown flag '--c--dump-grap\\x01'");
+  const std::string e = parseError({"--size", std::string(100000, '9')});
+  EXPECT_LT(e.size(), 200u) << e.substr(0, 200);
+  EXPECT_NE(e.find("... (100000 bytes)"), std::string::npos) << e;
 }

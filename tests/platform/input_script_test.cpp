@@ -7,7 +7,9 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 
 using namespace terranaut::platform;
 
@@ -109,8 +111,9 @@ TEST(InputScript, CommentsBlankLinesAndWhitespace) {
 TEST(InputScript, ErrorsNameFileAndLine) {
   EXPECT_EQ(parseError("0 key W down\n\n2 key FOO down\n"),
             "t.script:3: unknown key name 'FOO' (GLFW names without GLFW_KEY_, e.g. W, SPACE, LEFT_SHIFT)");
-  EXPECT_EQ(parseError("# c\n1 button middle down\n"), "t.script:2: unknown button 'middle' (expected left or right)");
-  EXPECT_EQ(parseError("-3 key W down"), "t.script:1: negative frame -3");
+  EXPECT_EQ(parseError("# c\n1 button middle down\n"),
+            "t.script:2: unknown button 'middle' (expected left or right)");
+  EXPECT_EQ(parseError("-3 key W down"), "t.script:1: negative frame '-3'");
   EXPECT_EQ(parseError("x key W down"), "t.script:1: bad frame number 'x' (expected a non-negative integer)");
   EXPECT_EQ(parseError("1.5 key W down"), "t.script:1: bad frame number '1.5' (expected a non-negative integer)");
   EXPECT_EQ(parseError("1 key W sideways"), "t.script:1: expected down or up, got 'sideways'");
@@ -169,7 +172,43 @@ TEST(InputScript, LoadFromFile) {
 
   auto missing = loadInputScript(terranaut::testing::outputDir() / "no_such_script.txt");
   EXPECT_FALSE(missing.ok());
-  EXPECT_NE(missing.error.find("no_such_script.txt: cannot read input script"), std::string::npos) << missing.error;
+  EXPECT_EQ(missing.error, (terranaut::testing::outputDir() / "no_such_script.txt").string() +
+                               ": cannot read input script: file not found");
+}
+
+// Directories, devices and FIFOs are refused at once (/dev/zero used to be read until bad_alloc, a
+// FIFO blocked forever); a file over the limit is refused before it is read.
+TEST(InputScript, RefusesNonRegularAndHugeFiles) {
+  EXPECT_EQ(loadInputScript("/dev/zero").error,
+            "/dev/zero: cannot read input script: is a character device, not a regular file");
+  const auto dir = terranaut::testing::outputDir();
+  EXPECT_EQ(loadInputScript(dir).error,
+            dir.string() + ": cannot read input script: is a directory, not a file");
+  const auto fifo = dir / "input_script.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(loadInputScript(fifo).error,
+            fifo.string() + ": cannot read input script: is a FIFO, not a regular file");
+  std::filesystem::remove(fifo);
+  const auto big = dir / "input_script_big.txt";
+  {
+    std::ofstream f(big, std::ios::binary);
+    f.seekp(std::streamoff(kMaxInputScriptBytes)); // sparse: one byte over the limit
+    f.put('0');
+  }
+  EXPECT_EQ(loadInputScript(big).error,
+            big.string() + ": cannot read input script: is 16777217 bytes, larger than the limit of 16 MiB");
+  std::filesystem::remove(big);
+}
+
+// Tokens in messages are escaped and cut: a 1 MB token or raw binary never reaches stderr as is.
+TEST(InputScript, ErrorsQuoteHostileTokensSafely) {
+  const std::string e = parseError("0 key " + std::string(1 << 20, 'A') + " down\n");
+  EXPECT_LT(e.size(), 300u) << e.substr(0, 300);
+  EXPECT_NE(e.find("... (1048576 bytes)"), std::string::npos) << e.substr(0, 300);
+  EXPECT_EQ(parseError(std::string("3 key LEFT_SH\0\x1b[2JIFT down\n", 27)),
+            "t.script:1: unknown key name 'LEFT_SH\\x00\\x1b[2JIFT' (GLFW names without GLFW_KEY_, e.g. W, "
+            "SPACE, LEFT_SHIFT)");
 }
 
 TEST(ScriptPlayer, AppliesEventsOfEachFrameWithEdges) {
