@@ -5,22 +5,22 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "astronaut/gltf_import.h"
+#include "astronaut/gltf_limits.h"
+#include "astronaut/gltf_sandbox.h"
+#include "io/message_text.h"
+#include "io/safe_read.h"
 
 namespace terranaut::astronaut {
 namespace {
 
 using detail::AccessorContext;
 using detail::fail;
-
-constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 
 // Finite after conversion to float: 1e39 is a fine double but an infinite float.
 bool allFinite(const std::vector<double>& v) {
@@ -99,12 +99,20 @@ void importNodes(const AccessorContext& ctx, Model& model) {
       if (model.nodes[std::size_t(c)].parent >= 0) fail(file, "node " + std::to_string(c) + " has two parents");
       model.nodes[std::size_t(c)].parent = int(i);
     }
-  // Every node reaches a root within nodes.size() steps unless the hierarchy has a cycle.
-  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-    int p = int(i);
-    for (std::size_t steps = 0; p >= 0; ++steps) {
-      if (steps > model.nodes.size()) fail(file, "node hierarchy has a cycle through node " + std::to_string(i));
-      p = model.nodes[std::size_t(p)].parent;
+  // Every node has at most one parent, so a cycle is a parent chain that comes back to itself. Each
+  // walk stops at the first node already known to reach a root: linear, not one root walk per node.
+  {
+    std::vector<char> state(model.nodes.size(), 0); // 0 unvisited, 1 on the current walk, 2 reaches a root
+    std::vector<int> walk;
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+      int p = int(i);
+      for (; p >= 0 && state[std::size_t(p)] == 0; p = model.nodes[std::size_t(p)].parent) {
+        state[std::size_t(p)] = 1;
+        walk.push_back(p);
+      }
+      if (p >= 0 && state[std::size_t(p)] == 1) fail(file, "node hierarchy has a cycle through node " + std::to_string(p));
+      for (int w : walk) state[std::size_t(w)] = 2;
+      walk.clear();
     }
   }
   const int scene = g.defaultScene >= 0 ? g.defaultScene : (g.scenes.empty() ? -1 : 0);
@@ -208,6 +216,7 @@ Model convert(const tinygltf::Model& g, const std::string& file, const LoadOptio
   importMaterials(ctx, options, model);
   std::vector<int> meshMaxJoint;
   detail::importMeshes(ctx, options, model, meshMaxJoint);
+  if (model.meshes.empty()) fail(file, "has no meshes (nothing to draw)");
   for (const Mesh& mesh : model.meshes)
     for (const Primitive& p : mesh.primitives)
       if (p.material >= int(model.materials.size())) fail(file, "primitive refers to missing material " + std::to_string(p.material));
@@ -240,10 +249,19 @@ glm::mat4 armatureFixMatrix(ArmatureFix fix) {
 Model loadModelFromMemory(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& baseDir,
                           const LoadOptions& options) {
   if (bytes.empty()) fail(name, "file is empty");
-  if (bytes.size() > kMaxFileBytes) fail(name, "file is larger than 1 GiB");
+  if (bytes.size() > kMaxModelFileBytes) fail(name, "file is larger than the limit of " + io::byteSize(kMaxModelFileBytes));
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-  if (binary) checkGlbHeader(bytes, name);
+  if (binary) {
+    checkGlbHeader(bytes, name);
+    std::uint32_t jsonLength = 0;
+    std::memcpy(&jsonLength, bytes.data() + 12, 4);
+    detail::preflightJson(std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, jsonLength), name);
+  } else {
+    detail::preflightJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
+  }
   tinygltf::TinyGLTF parser;
+  detail::LoadSandbox sandbox{baseDir, options.decodeTextures};
+  detail::installSandbox(parser, sandbox);
   tinygltf::Model gltf;
   std::string err, warn;
   bool ok = false;
@@ -265,19 +283,12 @@ Model loadModelFromMemory(const std::vector<unsigned char>& bytes, const std::st
 }
 
 Model loadModel(const std::string& path, const LoadOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "file not found");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0 || std::uint64_t(size) > kMaxFileBytes) fail(path, "cannot read file (size " + std::to_string(size) + ")");
-  in.seekg(0);
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(path, "read error");
+  std::vector<unsigned char> bytes;
+  const io::ReadOutcome read = io::readRegularFile(path, kMaxModelFileBytes, bytes);
+  if (!read.ok()) fail(io::printable(path), read.problem);
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return loadModelFromMemory(bytes, path, baseDir, options);
+  return loadModelFromMemory(bytes, io::printable(path), baseDir, options);
 }
 
 std::optional<Model> tryLoadModel(const std::string& path, const LoadOptions& options, std::string* error) {
