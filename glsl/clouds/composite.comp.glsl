@@ -1,6 +1,6 @@
 #version 450 core
 // Blends the cloud overlay over the HDR: hdr = hdr * (1 - a) + rgb (premultiplied). With a
-// half-resolution overlay, each full pixel takes its four nearest overlay texels, bilinear weights
+// half- or quarter-resolution overlay, each full pixel takes its four nearest overlay texels, bilinear weights
 // scaled by how well each texel's ray depth (the full pixel it was marched at) matches this pixel's
 // depth. A texel whose ray stopped farther than this pixel may hold cloud in front of nothing here,
 // so it gets no weight: clouds never bleed over near geometry. A nearer one stopped early (less
@@ -9,7 +9,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba16f) uniform image2D uHdr;
 layout(binding = 3) uniform sampler2D uDepth;
 layout(binding = 6) uniform sampler2D uOverlay;
-uniform int uStride; // 1 = same resolution, 2 = half
+uniform int uStride; // 1 = same resolution, 2 = half, 4 = quarter
 
 // d: this pixel's depth, t: the texel's ray depth (reverse-Z: larger is nearer, 0 = background).
 float depthWeight(float d, float t) {
@@ -28,8 +28,8 @@ void main() {
   } else {
     ivec2 osize = textureSize(uOverlay, 0);
     float d = texelFetch(uDepth, p, 0).r;
-    ivec2 base = p / 2;
-    vec2 f = vec2(p - base * 2) * 0.5;
+    ivec2 base = p / uStride;
+    vec2 f = vec2(p - base * uStride) / float(uStride);
     cloud = vec4(0.0);
     float wsum = 0.0;
     for (int i = 0; i < 4; ++i) {
@@ -37,7 +37,7 @@ void main() {
       ivec2 t = min(base + o, osize - 1);
       float bil = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
       if (bil <= 0.0) continue;
-      float w = bil * depthWeight(d, texelFetch(uDepth, min(t * 2, size - 1), 0).r);
+      float w = bil * depthWeight(d, texelFetch(uDepth, min(t * uStride, size - 1), 0).r);
       cloud += w * texelFetch(uOverlay, t, 0);
       wsum += w;
     }

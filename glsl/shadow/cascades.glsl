@@ -6,18 +6,25 @@ layout(std140, binding = 1) uniform ShadowBlock {
   mat4 uCascadeViewProj[4];
   vec4 uSplitFar;
   vec4 uTexelWorld;
-  vec4 uShadowParams; // resolution, blend band, enabled, unused
+  vec4 uShadowParams; // resolution, blend band, enabled, active cascade count (quality preset)
   vec4 uShadowTowardSun;
 };
 
-// Cascade index for a view distance, or 4 beyond the last cascade.
+// PCF kernel side (quality presets, src/passes/quality.h): 4 = 16 taps, 2 = 4 taps.
+#ifndef SHADOW_PCF_SIDE
+#define SHADOW_PCF_SIDE 4
+#endif
+
+// Cascade index for a view distance, or 4 beyond the last active cascade.
 int cascadeIndex(float viewDist) {
-  for (int i = 0; i < 4; ++i)
+  int count = int(uShadowParams.w);
+  for (int i = 0; i < count; ++i)
     if (viewDist < uSplitFar[i]) return i;
   return 4;
 }
 
-// 4x4 taps at half-texel offsets, each a hardware 2x2 bilinear comparison: a smooth 5x5-texel footprint.
+// SIDE x SIDE taps at half-texel offsets, each a hardware 2x2 bilinear comparison: 4x4 gives a smooth
+// 5x5-texel footprint, 2x2 a 3x3 one.
 float pcfCascade(sampler2DArrayShadow shadowMap, int c, vec3 worldPos, vec3 n) {
   float texel = uTexelWorld[c];
   float ndl = clamp(dot(n, uShadowTowardSun.xyz), 0.0, 1.0);
@@ -30,12 +37,13 @@ float pcfCascade(sampler2DArrayShadow shadowMap, int c, vec3 worldPos, vec3 n) {
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
   float inv = 1.0 / uShadowParams.x;
   float sum = 0.0;
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 4; ++x) {
-      vec2 o = (vec2(x, y) - 1.5) * inv;
+  const float mid = 0.5 * float(SHADOW_PCF_SIDE - 1);
+  for (int y = 0; y < SHADOW_PCF_SIDE; ++y)
+    for (int x = 0; x < SHADOW_PCF_SIDE; ++x) {
+      vec2 o = (vec2(x, y) - mid) * inv;
       sum += texture(shadowMap, vec4(uv + o, float(c), depth));
     }
-  return sum / 16.0;
+  return sum / float(SHADOW_PCF_SIDE * SHADOW_PCF_SIDE);
 }
 
 // Visibility in [0,1]; blends into the next cascade over the last `blend band` of each slice.
@@ -48,7 +56,7 @@ float shadowVisibility(sampler2DArrayShadow shadowMap, vec3 worldPos, vec3 n, fl
   float band = (uSplitFar[c] - start) * uShadowParams.y;
   float t = (viewDist - (uSplitFar[c] - band)) / band;
   if (t > 0.0) {
-    float next = c < 3 ? pcfCascade(shadowMap, c + 1, worldPos, n) : 1.0;
+    float next = c < int(uShadowParams.w) - 1 ? pcfCascade(shadowMap, c + 1, worldPos, n) : 1.0;
     vis = mix(vis, next, clamp(t, 0.0, 1.0));
   }
   return vis;

@@ -24,13 +24,21 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace terranaut::app {
 namespace {
 passes::DebugView toPasses(DebugView v) { return static_cast<passes::DebugView>(static_cast<int>(v)); }
+static_assert(static_cast<int>(QualityLevel::High) == static_cast<int>(passes::Quality::High));
+passes::QualitySettings presetFor(const SceneContext& ctx) {
+  std::optional<passes::Quality> q;
+  if (ctx.options.quality) q = static_cast<passes::Quality>(static_cast<int>(*ctx.options.quality));
+  return passes::qualitySettings(passes::defaultQuality(q, ctx.caps.software));
+}
 static_assert(static_cast<int>(DebugView::Motion) == static_cast<int>(passes::DebugView::Motion));
 } // namespace
 
@@ -38,12 +46,14 @@ GameScene::GameScene(const SceneContext& ctx)
     : options_(ctx.options),
       sim_(game::SimOptions{ctx.options.grid, ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
       size_(ctx.size), windowed_(ctx.windowed), backend_(ctx.backend), rendererName_(ctx.caps.renderer),
-      shaders_(ctx.shaders), software_(ctx.caps.software) {
+      shaders_(ctx.shaders), software_(ctx.caps.software), quality_(presetFor(ctx)) {
   passes::RendererOptions ro;
   // Shadow texels should roughly match screen texels; llvmpipe pays for every one of them.
   int shadowRes = 512;
   while (shadowRes < 2 * size_.y && shadowRes < 2048) shadowRes *= 2;
-  ro.shadowResolution = software_ ? shadowRes : 2048;
+  ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
+  ro.cascades.count = quality_.shadowCascades;
+  ro.shadowPcfSide = quality_.shadowPcfSide;
   // llvmpipe's timer queries are garbage: time with glFinish there, and only when benchmarking.
   ro.timing = !software_            ? render_graph::TimingMode::GpuQueries
               : ctx.options.bench ? render_graph::TimingMode::FinishCpu
@@ -62,22 +72,24 @@ GameScene::GameScene(const SceneContext& ctx)
   progress(0.45f, "Loading the astronaut");
   loadAstronaut(ctx.shaders);
   progress(0.55f, "Computing the atmosphere");
-  atmosphere_ = std::make_unique<passes::Atmosphere>(ctx.shaders);
+  atmosphere_ = std::make_unique<passes::Atmosphere>(ctx.shaders, quality_.atmosphere);
   atmosphere_->setPlanet(planet::kPlanetRadius, 12.0f);
-  sky_ = std::make_unique<passes::DynamicSky>(ctx.shaders, *atmosphere_, 0.7f);
+  sky_ = std::make_unique<passes::DynamicSky>(ctx.shaders, *atmosphere_, 0.7f, quality_.sky);
   passes::CloudSettings cs;
   cs.coverage = 0.38f;
-  if (software_) cs.quality.maxSteps = 8; // llvmpipe: the surface view crosses the shell steeply anyway
+  cs.quality = quality_.clouds;
   progress(0.7f, "Growing clouds");
   clouds_ = std::make_unique<passes::PlanetClouds>(ctx.shaders, cs);
   addSkyHooks();
-  gtao_ = std::make_unique<passes::Gtao>(ctx.shaders, passes::GtaoSettings::forQuality(software_ ? 1 : 2));
   taa_ = std::make_unique<passes::Taa>(ctx.shaders);
-  bloom_ = std::make_unique<passes::Bloom>(ctx.shaders);
+  bloom_ = std::make_unique<passes::Bloom>(ctx.shaders, quality_.bloom);
   namespace rg = render_graph;
-  renderer_->addHook(passes::HookStage::PostGBuffer, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    gtao_->addToGraph(g, in, renderer_->size());
-  });
+  if (quality_.gtao) { // off: the renderer feeds the lighting a white AO
+    gtao_ = std::make_unique<passes::Gtao>(ctx.shaders, quality_.gtaoSettings);
+    renderer_->addHook(passes::HookStage::PostGBuffer, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
+      gtao_->addToGraph(g, in, renderer_->size());
+    });
+  }
   renderer_->addHook(passes::HookStage::PostProcess, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
     taa_->addToGraph(g, in, renderer_->size()); // TAA first, then bloom on the resolved image
     bloom_->addToGraph(g, in, renderer_->size());
@@ -115,10 +127,17 @@ void GameScene::addSkyHooks() {
   namespace rg = render_graph;
   renderer_->addHook(passes::HookStage::PreLighting, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
     auto& bb = g.blackboard();
-    const passes::DynamicSky::Handles ibl =
-        in.sunMovedPastGate // true on the first frame too (bakePending_ starts set)
-            ? sky_->addBakePass(g, in.towardSun, sim_.controller().state().position)
-            : sky_->import(g);
+    atmosphere_->setSkyViewInputs(in.camera.position, in.towardSun);
+    // The first frame bakes the whole IBL; later gate firings re-bake one step per frame into the back
+    // set (DynamicSky::requestBake), so walking never costs a whole-bake frame.
+    const glm::vec3 bakeAt = sim_.controller().state().position;
+    passes::DynamicSky::Handles ibl;
+    if (sky_->bakeCount() == 0) {
+      ibl = sky_->addBakePass(g, in.towardSun, bakeAt);
+    } else {
+      if (in.sunMovedPastGate) sky_->requestBake(in.towardSun, bakeAt);
+      ibl = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
+    }
     bb.add<passes::IblData>(passes::IblData{ibl.irradiance, ibl.prefiltered, ibl.brdfLut, sky_->prefilteredMips()});
     struct Target {
       rg::TextureHandle hdr;
@@ -210,6 +229,8 @@ void GameScene::drawHud(double frameMs) {
   d.longitudeDeg = ll.y;
   d.triangleCount = renderer_->triangleCount();
   d.renderer = backend_ + " | " + rendererName_;
+  d.quality = std::string(passes::qualityName(quality_.quality));
+  d.qualityLines = passes::describeQuality(quality_);
   d.showHelp = showHelp_;
   hud_->render(d, renderer_->outputTexture(), size_);
 }
@@ -225,6 +246,8 @@ void GameScene::dumpState(nlohmann::json& j) const {
   game::writeDumpState(sim_, j);
   j["march_count"] = planet_->marchCount();
   j["triangle_count"] = renderer_->triangleCount();
+  j["quality"] = passes::qualityName(quality_.quality);
+  j["sky_view_lut_builds"] = atmosphere_->skyViewBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
   const glm::vec3 o = sim_.density().origin();
   j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()}};

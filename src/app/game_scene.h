@@ -5,6 +5,7 @@
 #include "app/scene.h"
 #include "app/scene_factory.h"
 #include "game/game_state.h"
+#include "passes/quality.h"
 #include "passes/renderer.h"
 
 #include <memory>
@@ -80,6 +81,7 @@ private:
   double dtSinceRender_ = 0.0;
   std::uint64_t frames_ = 0;
   bool showHelp_ = false;
+  passes::QualitySettings quality_;
 };
 
 } // namespace terranaut::app

@@ -30,6 +30,8 @@ struct HudData {
   double longitudeDeg = 0.0;
   std::uint64_t triangleCount = 0;
   std::string renderer;       // backend / GL_RENDERER line
+  std::string quality;        // preset name ("low"); empty: not shown
+  std::vector<std::string> qualityLines; // what the preset does per pass (help overlay)
   bool showHelp = false;      // F1 toggles it (the app owns the flag)
   std::vector<HudPassTiming> passTimings; // empty: the section is omitted
   bool passTimingsOpen = false; // initial state of the collapsible section; the user may toggle it

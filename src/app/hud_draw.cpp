@@ -94,6 +94,7 @@ void drawInfoPanel(const HudData& d) {
     text(formatExposure(d.exposureAuto, d.exposureValue));
     text(formatLatLon(d.latitudeDeg, d.longitudeDeg));
     text(formatTriangles(d.triangleCount));
+    if (!d.quality.empty()) text("quality: " + d.quality + " (--quality)");
     if (!d.renderer.empty()) {
       // Renderer strings run long (llvmpipe adds its LLVM version): wrap instead of widening the panel.
       ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 220.0f);
@@ -107,7 +108,7 @@ void drawInfoPanel(const HudData& d) {
   ImGui::End();
 }
 
-void drawHelp(ImVec2 size) {
+void drawHelp(const HudData& d, ImVec2 size) {
   ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   if (ImGui::Begin("##hud.help", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -125,6 +126,12 @@ void drawHelp(ImVec2 size) {
         ImGui::PopStyleColor();
       }
       ImGui::EndTable();
+    }
+    if (!d.quality.empty()) {
+      ImGui::Spacing();
+      text(kTitleColour, "QUALITY: " + d.quality + "  (--quality low|medium|high)");
+      ImGui::Separator();
+      for (const std::string& line : d.qualityLines) text(kDimColour, line);
     }
     text(kDimColour, "F1 closes this help");
   }
@@ -178,7 +185,7 @@ void buildFrame(const HudData& data, ImVec2 displaySize, ImFont* titleFont) {
   }
   drawInfoPanel(data);
   if (data.showHelp) {
-    drawHelp(displaySize);
+    drawHelp(data, displaySize);
   } else {
     drawHint(displaySize);
     drawCrosshair(displaySize);

@@ -65,6 +65,8 @@ constexpr std::array<std::pair<std::string_view, DebugView>, 10> kViews{{{"albed
                                                                         {"motion", DebugView::Motion}}};
 constexpr std::array<std::pair<std::string_view, SceneKind>, 2> kScenes{
     {{"game", SceneKind::Game}, {"pattern", SceneKind::Pattern}}};
+constexpr std::array<std::pair<std::string_view, QualityLevel>, 3> kQualities{
+    {{"low", QualityLevel::Low}, {"medium", QualityLevel::Medium}, {"high", QualityLevel::High}}};
 constexpr std::array<std::pair<std::string_view, AstronautFix>, 2> kFixes{
     {{"none", AstronautFix::None}, {"fbx2gltf", AstronautFix::Fbx2Gltf}}};
 
@@ -159,6 +161,8 @@ const std::array kFlags = {
       if (v.empty()) return std::string("expected a directory");
       o.shaderDir = std::string(v);
       return std::string(); }},
+  FlagSpec{"quality", "low|medium|high", "render quality preset (default low on a software renderer such as llvmpipe, high on a GPU)",
+    [](Options& o, std::string_view v) { QualityLevel q{}; auto e = parseEnum(v, q, kQualities); if (e.empty()) o.quality = q; return e; }},
   FlagSpec{"no-debug", "", "do not request a KHR_debug context",
     [](Options& o, std::string_view) { o.noDebug = true; return std::string(); }},
 };
@@ -235,5 +239,6 @@ std::string_view backendName(Backend b) { return nameOf(b, kBackends); }
 std::string_view debugViewName(DebugView v) { return nameOf(v, kViews); }
 std::string_view sceneName(SceneKind s) { return nameOf(s, kScenes); }
 std::string_view astronautFixName(AstronautFix f) { return nameOf(f, kFixes); }
+std::string_view qualityLevelName(QualityLevel q) { return nameOf(q, kQualities); }
 
 } // namespace terranaut::app

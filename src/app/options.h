@@ -15,6 +15,7 @@ enum class Backend { Auto, Glfw, Egl, OSMesa };
 enum class AstronautFix { None, Fbx2Gltf };
 enum class DebugView { Final, Albedo, Normal, Depth, Shadow, Cascades, Sky, Lit, Ao, Motion };
 enum class SceneKind { Game, Pattern };
+enum class QualityLevel { Low, Medium, High }; // mirrors passes::Quality (src/passes/quality.h)
 
 inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMinGrid = 32;
@@ -61,6 +62,7 @@ struct Options {
   SceneKind scene = SceneKind::Game;
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
+  std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
 };
 
 // Either options or a one-line usage error naming the flag; the caller prints it and exits 2.
@@ -83,5 +85,6 @@ std::string_view backendName(Backend b);
 std::string_view debugViewName(DebugView v);
 std::string_view sceneName(SceneKind s);
 std::string_view astronautFixName(AstronautFix f);
+std::string_view qualityLevelName(QualityLevel q);
 
 } // namespace terranaut::app

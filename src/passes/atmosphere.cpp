@@ -3,6 +3,10 @@
 
 #include "gl/debug_output.h"
 
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace terranaut::passes {
@@ -10,7 +14,9 @@ namespace terranaut::passes {
 namespace rg = render_graph;
 
 namespace {
-std::string def(const char* name, int v) { return std::string(name) + " " + std::to_string(v); }
+std::string def(const char* name, int v) {
+  return std::string(name) + " " + std::to_string(v);
+}
 gl::Texture lut(int w, int h, const char* label) {
   gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, w, h}, label);
   t.setFilter(GL_LINEAR, GL_LINEAR);
@@ -23,8 +29,9 @@ Atmosphere::Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality q)
     : settings_(earthLikeAtmosphere(20.0f, 12.0f)), quality_(q),
       transmittanceProg_(gl::Program::compute(loader, "sky/transmittance_lut.comp.glsl",
                                               {def("TRANSMITTANCE_STEPS", q.transmittanceSteps)})),
-      multiScatProg_(gl::Program::compute(loader, "sky/multiscat_lut.comp.glsl",
-                                          {def("MS_DIRS_SQRT", q.multiScatDirsSqrt), def("MS_STEPS", q.multiScatSteps)})),
+      multiScatProg_(gl::Program::compute(
+          loader, "sky/multiscat_lut.comp.glsl",
+          {def("MS_DIRS_SQRT", q.multiScatDirsSqrt), def("MS_STEPS", q.multiScatSteps)})),
       skyViewProg_(gl::Program::compute(loader, "sky/sky_view_lut.comp.glsl",
                                         {"FROM_VIEW_BLOCK", def("SKY_VIEW_STEPS", q.skyViewSteps)})),
       skyViewBakeProg_(gl::Program::compute(loader, "sky/sky_view_lut.comp.glsl",
@@ -57,6 +64,21 @@ void Atmosphere::setSettings(const AtmosphereSettings& s) {
   const AtmosphereGpu gpu = packAtmosphere(s);
   ubo_.upload(&gpu, sizeof(gpu));
   dirty_ = true;
+  skyViewDirty_ = true;
+}
+
+void Atmosphere::setSkyViewInputs(glm::vec3 cameraPos, glm::vec3 towardSun) {
+  const float height = glm::length(cameraPos);
+  const glm::vec3 up = height > 1e-6f ? cameraPos / height : glm::vec3(0.0f, 1.0f, 0.0f);
+  const float zenith = std::acos(std::clamp(glm::dot(glm::normalize(towardSun), up), -1.0f, 1.0f));
+  if (!skyViewGated_ || std::abs(height - skyViewHeight_) > kSkyViewGateHeight ||
+      std::abs(zenith - skyViewSunZenith_) > kSkyViewGateAngle)
+    skyViewDirty_ = true;
+  if (skyViewDirty_) {
+    skyViewHeight_ = height;
+    skyViewSunZenith_ = zenith;
+  }
+  skyViewGated_ = true;
 }
 
 void Atmosphere::bindShared(GLuint skyView) const {
@@ -67,7 +89,8 @@ void Atmosphere::bindShared(GLuint skyView) const {
 }
 
 void Atmosphere::updateLutsIfDirty() {
-  if (!dirty_) return;
+  if (!dirty_)
+    return;
   gl::ScopedDebugGroup group("Atmosphere.luts");
   bindShared(skyView_.id());
   transmittanceProg_.use();
@@ -99,7 +122,8 @@ void Atmosphere::dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towa
 }
 
 // The sky and the aerial perspective bind alike: shared LUTs, depth on unit 3, HDR read-write.
-void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height) const {
+void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width,
+                                 int height) const {
   bindShared(skyView_.id());
   glBindTextureUnit(3, depth);
   prog.use();
@@ -136,15 +160,22 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
   struct ViewData {
     rg::TextureHandle skyView;
   };
-  auto skyViewIn = g.importTexture("atmosphere.skyView", skyView_.desc(), skyView_.id());
-  const auto& view = g.addPass<ViewData>(
-      "SkyViewLut",
-      [&](rg::PassBuilder& b, ViewData& d) {
-        b.read(trans, rg::Usage::Sampled);
-        b.read(ms, rg::Usage::Sampled);
-        d.skyView = b.write(skyViewIn, rg::Usage::StorageWrite);
-      },
-      [this](const ViewData&, rg::PassResources&) { dispatchSkyViewFromViewBlock(); });
+  auto skyView = g.importTexture("atmosphere.skyView", skyView_.desc(), skyView_.id());
+  if (!skyViewGated_ || skyViewDirty_) {
+    const auto& view = g.addPass<ViewData>(
+        "SkyViewLut",
+        [&](rg::PassBuilder& b, ViewData& d) {
+          b.read(trans, rg::Usage::Sampled);
+          b.read(ms, rg::Usage::Sampled);
+          d.skyView = b.write(skyView, rg::Usage::StorageWrite);
+        },
+        [this](const ViewData&, rg::PassResources&) {
+          dispatchSkyViewFromViewBlock();
+          ++skyViewBuilds_;
+        });
+    skyView = view.skyView;
+    skyViewDirty_ = false;
+  }
 
   struct SkyData {
     rg::TextureHandle hdr, depth, skyView;
@@ -153,7 +184,7 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
       "Sky",
       [&](rg::PassBuilder& b, SkyData& d) {
         b.read(trans, rg::Usage::Sampled);
-        d.skyView = b.read(view.skyView, rg::Usage::Sampled);
+        d.skyView = b.read(skyView, rg::Usage::Sampled);
         d.depth = b.read(depth, rg::Usage::Sampled);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },

@@ -1,6 +1,9 @@
 // Atmosphere: Hillaire 2020 sky in planet mode (zenith = normalize(cameraPos) in the shaders).
 // Owns the transmittance (256x64) and multiple-scattering (32x32) LUTs, rebuilt when the settings
-// change, and the per-frame sky-view LUT (192x108); adds the sky and aerial-perspective passes.
+// change, and the sky-view LUT (192x108); adds the sky and aerial-perspective passes. The sky-view
+// LUT depends only on the camera's height and the sun's zenith angle (it is built in the local frame,
+// glsl/sky/sky_view_lut.comp.glsl), so once the game reports both (setSkyViewInputs) it is rebuilt only
+// when either moved past the gate: the IBL bake's 0.02 rad for the sun, kSkyViewGateHeight for the camera.
 // GL objects: create and use on the thread that owns the context.
 #pragma once
 
@@ -28,6 +31,8 @@ public:
   static constexpr int kTransmittanceW = 256, kTransmittanceH = 64;
   static constexpr int kMultiScatSize = 32;
   static constexpr int kSkyViewW = 192, kSkyViewH = 108;
+  static constexpr float kSkyViewGateAngle = 0.02f;  // rad of sun zenith angle (game::kIblBakeAngle)
+  static constexpr float kSkyViewGateHeight = 0.05f; // world units of camera height (0.4% of the atmosphere)
 
   explicit Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality quality = {});
 
@@ -53,8 +58,8 @@ public:
                                                        render_graph::TextureHandle depth);
 
   // Immediate GL (no graph), for DynamicSky and tests. Callers issue their own barriers except where noted.
-  void updateLutsIfDirty();                     // includes the barrier before LUT sampling
-  void dispatchSkyViewFromViewBlock() const;    // into skyViewLut(), view block at binding 0
+  void updateLutsIfDirty();                  // includes the barrier before LUT sampling
+  void dispatchSkyViewFromViewBlock() const; // into skyViewLut(), view block at binding 0
   void dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towardSun) const; // 192x108 RGBA16F
   void dispatchSky(GLuint hdr, GLuint depth, int width, int height) const;
   void dispatchAerial(GLuint hdr, GLuint depth, int width, int height) const;
@@ -65,6 +70,9 @@ public:
   GLuint multiScatLut() const { return multiScat_.id(); }
   GLuint skyViewLut() const { return skyView_.id(); }
   int lutBuilds() const { return lutBuilds_; }
+  // This frame's camera position and toward-sun (before addSkyPass); enables the sky-view gate.
+  void setSkyViewInputs(glm::vec3 cameraPos, glm::vec3 towardSun);
+  int skyViewBuilds() const { return skyViewBuilds_; }
 
 private:
   void dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height) const;
@@ -75,6 +83,10 @@ private:
   gl::Buffer ubo_;
   bool dirty_ = true;
   int lutBuilds_ = 0;
+  bool skyViewGated_ = false; // setSkyViewInputs was called: build only when skyViewDirty_
+  bool skyViewDirty_ = true;
+  float skyViewHeight_ = 0.0f, skyViewSunZenith_ = 0.0f; // at the last build
+  int skyViewBuilds_ = 0;
 };
 
 } // namespace terranaut::passes

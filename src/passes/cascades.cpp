@@ -8,10 +8,11 @@
 
 namespace terranaut::passes {
 
-std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda) {
+std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda, int count) {
   std::array<float, kCascadeCount> s{};
-  for (int i = 0; i < kCascadeCount; ++i) {
-    const float f = static_cast<float>(i + 1) / kCascadeCount;
+  count = std::clamp(count, 1, kCascadeCount);
+  for (int i = 0; i < count; ++i) {
+    const float f = static_cast<float>(i + 1) / static_cast<float>(count);
     const float logSplit = nearPlane * std::pow(shadowDistance / nearPlane, f);
     const float uniSplit = nearPlane + (shadowDistance - nearPlane) * f;
     s[static_cast<std::size_t>(i)] = lambda * logSplit + (1.0f - lambda) * uniSplit;
@@ -21,7 +22,8 @@ std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDist
 
 std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm::vec3 towardSun,
                                                     const CascadeParams& params) {
-  const auto splits = cascadeSplits(cam.nearPlane, params.shadowDistance, params.lambda);
+  const int count = std::clamp(params.count, 1, kCascadeCount);
+  const auto splits = cascadeSplits(cam.nearPlane, params.shadowDistance, params.lambda, count);
   const glm::vec3 f = glm::normalize(cam.forward);
   const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
   const glm::vec3 u = glm::cross(r, f);
@@ -33,7 +35,7 @@ std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm
 
   std::array<Cascade, kCascadeCount> out{};
   float prev = cam.nearPlane;
-  for (int i = 0; i < kCascadeCount; ++i) {
+  for (int i = 0; i < count; ++i) { // inactive cascades stay default (splitFar 0: never selected)
     Cascade& c = out[static_cast<std::size_t>(i)];
     c.splitNear = prev;
     c.splitFar = splits[static_cast<std::size_t>(i)];
@@ -73,7 +75,7 @@ std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm
 }
 
 ShadowUniforms packShadowUniforms(const std::array<Cascade, kCascadeCount>& cascades, glm::vec3 towardSun,
-                                  int resolution, bool enabled) {
+                                  int resolution, bool enabled, int count) {
   ShadowUniforms u{};
   for (int i = 0; i < kCascadeCount; ++i) {
     const Cascade& c = cascades[static_cast<std::size_t>(i)];
@@ -81,7 +83,8 @@ ShadowUniforms packShadowUniforms(const std::array<Cascade, kCascadeCount>& casc
     u.splitFar[i] = c.splitFar;
     u.texelWorld[i] = c.texelWorld;
   }
-  u.params = glm::vec4(static_cast<float>(resolution), 0.12f, enabled ? 1.0f : 0.0f, 0.0f);
+  u.params = glm::vec4(static_cast<float>(resolution), 0.12f, enabled ? 1.0f : 0.0f,
+                       static_cast<float>(std::clamp(count, 1, kCascadeCount)));
   u.towardSun = glm::vec4(glm::normalize(towardSun), 0.0f);
   return u;
 }

@@ -15,6 +15,7 @@ struct CascadeParams {
   float lambda = 0.75f;      // 0 = uniform splits, 1 = logarithmic
   int resolution = 1024;     // texels per side of a cascade layer
   float casterMargin = 80.0f;// extra depth toward the sun so off-slice casters (the planet) still cast
+  int count = kCascadeCount; // active cascades (quality presets): the same distance in fewer slices
 };
 
 struct CascadeCamera {
@@ -35,8 +36,10 @@ struct Cascade {
   float texelWorld = 0.0f;  // world size of one shadow texel
 };
 
-// Split distances (far end of each cascade) by the practical scheme.
-std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda);
+// Split distances (far end of each cascade) by the practical scheme over `count` slices; entries
+// past count are 0 (the shaders' cascade lookup then never picks them).
+std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda,
+                                               int count = kCascadeCount);
 
 // towardSun: unit vector toward the sun (light travels along -towardSun).
 std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm::vec3 towardSun,
@@ -47,12 +50,12 @@ struct alignas(16) ShadowUniforms {
   glm::mat4 cascadeViewProj[kCascadeCount];
   glm::vec4 splitFar;   // far distance of each cascade (view-space, along the camera forward)
   glm::vec4 texelWorld; // world size of one texel per cascade
-  glm::vec4 params;     // x = resolution, y = blend band (fraction of a cascade), z = enabled, w = unused
+  glm::vec4 params;     // x = resolution, y = blend band (fraction of a cascade), z = enabled, w = cascade count
   glm::vec4 towardSun;
 };
 static_assert(sizeof(ShadowUniforms) == 4 * 64 + 4 * 16, "ShadowUniforms must match the std140 block");
 
 ShadowUniforms packShadowUniforms(const std::array<Cascade, kCascadeCount>& cascades, glm::vec3 towardSun,
-                                  int resolution, bool enabled);
+                                  int resolution, bool enabled, int count = kCascadeCount);
 
 } // namespace terranaut::passes

@@ -51,7 +51,8 @@ void PlanetClouds::setSettings(const CloudSettings& s) {
 }
 
 glm::ivec2 PlanetClouds::overlaySize(glm::ivec2 full) const {
-  return settings_.quality.halfResolution ? (full + 1) / 2 : full;
+  const int d = settings_.quality.downscale();
+  return (full + d - 1) / d;
 }
 
 void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, float time,
@@ -64,7 +65,7 @@ void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, 
                      s.coverage, s.extinction);
   glProgramUniform4f(id, marchProg_.uniform("uNoise"), 1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, 0.0f);
   glProgramUniform4i(id, marchProg_.uniform("uSteps"), s.quality.minSteps, std::max(s.quality.minSteps, s.quality.maxSteps),
-                     s.quality.halfResolution ? 2 : 1, 0);
+                     s.quality.downscale(), 0);
   glProgramUniform4f(id, marchProg_.uniform("uAmbient"), s.ambient.r, s.ambient.g, s.ambient.b, s.lightMarchLength);
   glBindTextureUnit(3, depth);
   glBindTextureUnit(4, baseNoise_.id());
@@ -75,7 +76,7 @@ void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, 
 }
 
 void PlanetClouds::dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const {
-  glProgramUniform1i(compositeProg_.id(), compositeProg_.uniform("uStride"), settings_.quality.halfResolution ? 2 : 1);
+  glProgramUniform1i(compositeProg_.id(), compositeProg_.uniform("uStride"), settings_.quality.downscale());
   glBindTextureUnit(3, depth);
   glBindTextureUnit(6, overlay);
   compositeProg_.use();

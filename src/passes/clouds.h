@@ -16,6 +16,8 @@ namespace terranaut::passes {
 // Fixed at construction (shader defines, texture sizes). llvmpipe: halfResolution, maxSteps <= 32.
 struct CloudQuality {
   bool halfResolution = true; // march at ceil(w/2) x ceil(h/2), depth-aware upsample
+  bool quarterResolution = false; // overrides halfResolution: ceil(w/4) x ceil(h/4) (quality low)
+  int downscale() const { return quarterResolution ? 4 : halfResolution ? 2 : 1; }
   int minSteps = 16;          // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
   int maxSteps = 64;
   int lightTaps = 2;          // taps of the march toward the sun

@@ -6,6 +6,10 @@
 // them up with world normals/reflections directly. The zenith of the baked sky is normalize(position)
 // of the bake point (the player), i.e. the local sky as the player sees it, stored by world direction;
 // since the sun is pinned to the player, the 0.02 rad sun gate also re-bakes as the player walks.
+// Incremental re-bakes: requestBake() starts a bake into a second (back) set of maps, addBakeStepPass()
+// runs one step of it per frame (panorama | SH + irradiance | one prefilter mip each) and the finished
+// set becomes the front one, so a gate firing costs one step per frame instead of a whole-bake spike
+// and the lighting always reads a complete set. A request during a bake is queued (latest wins).
 // GL objects: create and use on the context's thread. The caller gates bake() (game::IblBakeGate).
 #pragma once
 
@@ -47,10 +51,20 @@ public:
   // Imports without baking (frames where the gate is closed).
   Handles import(render_graph::RenderGraph& g) const;
 
-  GLuint irradiance() const { return irradiance_.id(); }   // cube, RGBA16F, E(n)/pi
-  GLuint prefiltered() const { return prefiltered_.id(); } // cube, RGBA16F, mips = roughness levels
-  GLuint brdfLut() const { return brdf_.id(); }            // 2D RG16F: (NdotV, roughness) -> scale, bias
-  GLuint panorama() const { return panorama_.id(); }       // 2D RGBA16F equirect, full mips
+  // Incremental bake (see the file comment). stepBake() runs one step now (immediate GL) and returns
+  // true when that step completed the set and swapped it to the front.
+  void requestBake(glm::vec3 towardSun, glm::vec3 position);
+  bool bakeInProgress() const { return job_.active; }
+  bool stepBake();
+  int bakeSteps() const { return 2 + quality_.prefilteredMips; }
+  // Graph form of one step: side-effect pass "DynamicSkyBake.step" writing the back set; returns the
+  // front set's handles (what the lighting reads this frame).
+  Handles addBakeStepPass(render_graph::RenderGraph& g);
+
+  GLuint irradiance() const { return irradiance_[front_].id(); }   // cube, RGBA16F, E(n)/pi
+  GLuint prefiltered() const { return prefiltered_[front_].id(); } // cube, RGBA16F, mips = roughness levels
+  GLuint brdfLut() const { return brdf_.id(); }      // 2D RG16F: (NdotV, roughness) -> scale, bias
+  GLuint panorama() const { return panorama_.id(); } // 2D RGBA16F equirect, full mips
   int prefilteredMips() const { return quality_.prefilteredMips; }
   int bakeCount() const { return bakes_; }
   float bakeExposure() const { return exposure_; }
@@ -60,15 +74,24 @@ public:
   float mipRoughness(int level) const { return float(level) / float(quality_.prefilteredMips - 1); }
 
 private:
+  struct BakeJob {
+    glm::vec3 towardSun{0.0f, 1.0f, 0.0f}, position{0.0f};
+    int step = 0;
+    bool active = false;
+  };
   void computeBrdfLut();
+  // Step 0: sky view + panorama + mips; 1: SH9 + irradiance; 2 + m: prefilter mip m; into `set`.
+  void runStep(int step, int set, glm::vec3 towardSun, glm::vec3 position, GLuint panorama);
 
   Atmosphere& atmosphere_;
   float exposure_;
   DynamicSkyQuality quality_;
   gl::Program panoramaProg_, shProg_, irradianceProg_, prefilterProg_, brdfProg_;
-  gl::Texture skyView_, panorama_, irradiance_, prefiltered_, brdf_;
+  gl::Texture skyView_, panorama_, irradiance_[2], prefiltered_[2], brdf_;
   gl::Buffer sh_;
   int bakes_ = 0;
+  int front_ = 0; // the set the lighting reads
+  BakeJob job_, queued_;
 };
 
 } // namespace terranaut::passes

@@ -1,6 +1,8 @@
 // G-buffer and shadow passes: fixed-function state set here, drawing delegated to GeometryDrawers.
 #include "passes/geometry_passes.h"
 
+#include <algorithm>
+
 #include <string>
 
 namespace terranaut::passes {
@@ -77,7 +79,7 @@ ShadowPass::ShadowPass(int resolution, bool polygonOffsetClamp)
 }
 
 void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                            const std::vector<GeometryDrawer*>& drawers) {
+                            const std::vector<GeometryDrawer*>& drawers, int count) {
   struct Data {
     rg::TextureHandle map;
   };
@@ -85,7 +87,7 @@ void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kC
   rg::TextureHandle map;
   static const char* kNames[kCascadeCount] = {"Shadow.cascade0", "Shadow.cascade1", "Shadow.cascade2",
                                               "Shadow.cascade3"};
-  for (int c = 0; c < kCascadeCount; ++c) {
+  for (int c = 0; c < std::clamp(count, 1, kCascadeCount); ++c) {
     const glm::mat4 lightViewProj = cascades[static_cast<std::size_t>(c)].viewProj;
     const Data& d = graph.addPass<Data>(
         kNames[c],

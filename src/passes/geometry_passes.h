@@ -28,8 +28,9 @@ public:
   ShadowPass(int resolution, bool polygonOffsetClamp);
   int resolution() const { return resolution_; }
   // One sub-pass per cascade layer (clear + draw); publishes ShadowData.
+  // Only the first `count` cascades are drawn (quality presets); the map keeps kCascadeCount layers.
   void addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                  const std::vector<GeometryDrawer*>& drawers);
+                  const std::vector<GeometryDrawer*>& drawers, int count = kCascadeCount);
 
 private:
   int resolution_;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace terranaut::passes {
@@ -41,8 +42,9 @@ gl::Texture makeApproxBrdfLut() {
 }
 } // namespace
 
-DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader)
-    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl")),
+DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide)
+    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
+                                    {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
       fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")), fallbackLut_(makeApproxBrdfLut()),
       shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},

@@ -20,7 +20,8 @@ struct IblTextures {
 
 class DeferredLightingPass {
 public:
-  explicit DeferredLightingPass(const gl::ShaderLoader& loader);
+  // pcfSide: shadow PCF kernel side (4 = 16 taps, 2 = 4 taps; glsl/shadow/cascades.glsl).
+  explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4);
   void setIbl(const IblTextures& ibl) { ibl_ = ibl; }
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;

@@ -38,7 +38,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       viewUbo_(gl::BufferDesc{sizeof(ViewUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.viewUbo"}),
       shadowUbo_(gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
       output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"), whiteAo_(makeWhite("renderer.whiteAo")),
-      shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader), exposure_(loader),
+      shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader, options.shadowPcfSide), exposure_(loader),
       gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
 }
@@ -100,7 +100,8 @@ void Renderer::updateUniforms(const FrameInputs& in) {
 
   CascadeCamera cc{cam.position, cam.forward, cam.up, cam.fovY, aspect, cam.nearPlane};
   cascades_ = computeCascades(cc, in.towardSun, options_.cascades);
-  const ShadowUniforms su = packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution, options_.shadows);
+  const ShadowUniforms su =
+      packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution, options_.shadows, options_.cascades.count);
   shadowUbo_.upload(&su, sizeof(su));
 }
 
@@ -130,7 +131,7 @@ void Renderer::render(const FrameInputs& in) {
   }
 
   runHooks(HookStage::PreGeometry, *graph, in);
-  shadow_.addToGraph(*graph, cascades_, drawers);
+  shadow_.addToGraph(*graph, cascades_, drawers, options_.cascades.count);
   gbuffer_.addToGraph(*graph, size_, drawers, viewUbo_.id());
   runHooks(HookStage::PostGBuffer, *graph, in);
   if (!bb.has<AoData>())

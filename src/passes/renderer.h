@@ -44,6 +44,7 @@ struct RendererOptions {
   MeteringParams metering;
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
   bool jitter = false;           // TAA sub-pixel jitter in the projection (off until TAA lands)
+  int shadowPcfSide = 4;         // PCF kernel side (quality presets: 2 on low)
 };
 
 class Renderer {

@@ -178,7 +178,7 @@ TEST(Options, HelpListsEveryFlag) {
                          "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug"};
+                         "--scene", "--shader-dir", "--no-debug", "--quality"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
     // Every flag listed in help must also parse (switches alone, others with a value).

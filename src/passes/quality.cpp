@@ -1,0 +1,105 @@
+// The preset table. Figures per pass are llvmpipe medians at 640x360 (README "Quality presets").
+#include "passes/quality.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace terranaut::passes {
+
+QualitySettings qualitySettings(Quality q) {
+  QualitySettings s;
+  s.quality = q;
+  switch (q) {
+  case Quality::Low:
+    // Shadows: two cascades over the same distance and a 2x2 bilinear kernel (3x3-texel footprint).
+    s.shadowCascades = 2;
+    s.shadowPcfSide = 2;
+    s.shadowResolutionCap = 1024;
+    s.gtao = false;
+    s.bloom.maxLevels = 3;
+    // A sixteenth of the pixels affords more steps than half res did: 8 steps streaked visibly.
+    s.clouds.quarterResolution = true;
+    s.clouds.minSteps = 12;
+    s.clouds.maxSteps = 24;
+    s.clouds.lightTaps = 1;
+    s.atmosphere.aerialSteps = 4;
+    s.atmosphere.skyViewSteps = 12;
+    s.sky.panoramaWidth = 128;
+    s.sky.prefilterSamples = 16;
+    break;
+  case Quality::Medium:
+    s.shadowCascades = 3;
+    s.shadowPcfSide = 4;
+    s.shadowResolutionCap = 1024;
+    s.gtaoSettings = GtaoSettings::forQuality(1);
+    s.bloom.maxLevels = 4;
+    s.clouds.minSteps = 12;
+    s.clouds.maxSteps = 32;
+    s.atmosphere.aerialSteps = 8;
+    s.atmosphere.skyViewSteps = 16;
+    s.sky.prefilterSamples = 24;
+    break;
+  case Quality::High:
+    s.gtaoSettings = GtaoSettings::forQuality(2);
+    break;
+  }
+  return s;
+}
+
+Quality defaultQuality(std::optional<Quality> requested, bool softwareRenderer) {
+  if (requested)
+    return *requested;
+  return softwareRenderer ? Quality::Low : Quality::High;
+}
+
+std::string_view qualityName(Quality q) {
+  switch (q) {
+  case Quality::Low:
+    return "low";
+  case Quality::Medium:
+    return "medium";
+  case Quality::High:
+    return "high";
+  }
+  return "high";
+}
+
+std::optional<Quality> parseQuality(std::string_view name) {
+  for (Quality q : {Quality::Low, Quality::Medium, Quality::High})
+    if (name == qualityName(q))
+      return q;
+  return std::nullopt;
+}
+
+std::vector<std::string> describeQuality(const QualitySettings& s) {
+  char buf[160];
+  std::vector<std::string> out;
+  const int pcf = s.shadowPcfSide * s.shadowPcfSide;
+  std::snprintf(buf, sizeof buf, "Shadows: %d cascade%s, %d-tap PCF, up to %d px", s.shadowCascades,
+                s.shadowCascades == 1 ? "" : "s", pcf, s.shadowResolutionCap);
+  out.emplace_back(buf);
+  if (s.gtao)
+    std::snprintf(buf, sizeof buf, "GTAO: half res, %d direction%s x %d steps", s.gtaoSettings.slices,
+                  s.gtaoSettings.slices == 1 ? "" : "s", s.gtaoSettings.steps);
+  else
+    std::snprintf(buf, sizeof buf, "GTAO: off (white AO)");
+  out.emplace_back(buf);
+  std::snprintf(buf, sizeof buf, "Clouds: %s res, %d..%d steps, %d light tap%s",
+                s.clouds.downscale() == 4   ? "quarter"
+                : s.clouds.downscale() == 2 ? "half"
+                                            : "full",
+                s.clouds.minSteps, s.clouds.maxSteps, s.clouds.lightTaps, s.clouds.lightTaps == 1 ? "" : "s");
+  out.emplace_back(buf);
+  std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
+                s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
+  out.emplace_back(buf);
+  std::snprintf(buf, sizeof buf, "IBL bake: %dx%d panorama, %d prefilter samples", s.sky.panoramaWidth,
+                s.sky.panoramaWidth / 2, s.sky.prefilterSamples);
+  out.emplace_back(buf);
+  std::snprintf(buf, sizeof buf, "Bloom: %d levels", s.bloom.maxLevels);
+  out.emplace_back(buf);
+  out.emplace_back("TAA: on (hides the cheaper effects' noise)");
+  return out;
+}
+
+} // namespace terranaut::passes
