@@ -1,7 +1,9 @@
 #version 450 core
-// cs_march: one invocation per marching-cubes cell. Mirrors src/planet/cpu_marcher.cpp exactly:
-// corner order, +axis edge orientation, t = d0/(d0-d1), gradient normals mixed by the same t,
-// triangles emitted (e0, e2, e1) so they wind counter-clockwise seen from the air.
+// cs_march: one work group per 4^3 brick of a chunk job (x = brick, y = job), one invocation per cell.
+// Mirrors src/planet/cpu_marcher.cpp exactly: corner order, +axis edge orientation, t = d0/(d0-d1),
+// gradient normals mixed by the same t, triangles emitted (e0, e2, e1) so they wind counter-clockwise
+// seen from the air. The group sums its vertices in shared memory and makes one atomic on the job's
+// counter, so global atomics drop from one per triangle to one per brick that has any surface.
 #include "planet/mc_layout.glsl"
 
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
@@ -10,6 +12,9 @@ const ivec3 kCorner[8] = ivec3[8](ivec3(0, 0, 0), ivec3(1, 0, 0), ivec3(1, 1, 0)
                                   ivec3(0, 0, 1), ivec3(1, 0, 1), ivec3(1, 1, 1), ivec3(0, 1, 1));
 const ivec2 kEdge[12] = ivec2[12](ivec2(0, 1), ivec2(1, 2), ivec2(3, 2), ivec2(0, 3), ivec2(4, 5), ivec2(5, 6),
                                   ivec2(7, 6), ivec2(4, 7), ivec2(0, 4), ivec2(1, 5), ivec2(2, 6), ivec2(3, 7));
+
+shared uint sVertices; // this group's vertices (then read once for the group's atomic)
+shared uint sBase;     // the group's first vertex within the job's range
 
 float densityAt(ivec3 i) {
   int n = int(params.grid.x);
@@ -41,19 +46,34 @@ vec3 gradientAt(ivec3 i) { return vec3(axisDiff(i, 0), axisDiff(i, 1), axisDiff(
 vec3 worldOf(ivec3 i) { return params.originCell.xyz + vec3(i) * params.originCell.w; }
 
 void main() {
-  ivec3 cell = ivec3(gl_GlobalInvocationID);
-  int cells = int(params.grid.y);
-  if (any(greaterThanEqual(cell, ivec3(cells)))) return;
+  uint jobIndex = gl_WorkGroupID.y;
+  ChunkJob job = jobs[jobIndex];
+  ivec3 bricks = (job.cellMax.xyz - job.cellMin.xyz + 3) / 4;
+  int b = int(gl_WorkGroupID.x);
+  ivec3 brick = ivec3(b % bricks.x, (b / bricks.x) % bricks.y, b / (bricks.x * bricks.y));
+  ivec3 cell = job.cellMin.xyz + brick * 4 + ivec3(gl_LocalInvocationID);
+  bool inside = brick.z < bricks.z && all(lessThan(cell, job.cellMax.xyz));
+
+  if (gl_LocalInvocationIndex == 0u) sVertices = 0u;
+  barrier();
 
   float d[8];
   int cube = 0;
-  for (int c = 0; c < 8; ++c) {
-    d[c] = densityAt(cell + kCorner[c]);
-    if (d[c] < 0.0) cube |= 1 << c;
+  uint tris = 0u;
+  if (inside) {
+    for (int c = 0; c < 8; ++c) {
+      d[c] = densityAt(cell + kCorner[c]);
+      if (d[c] < 0.0) cube |= 1 << c;
+    }
+    while (tris < 5u && triTable[cube * 16 + int(3u * tris)] >= 0) ++tris;
   }
-  int edges = edgeTable[cube];
-  if (edges == 0) return;
+  uint local = tris > 0u ? atomicAdd(sVertices, 3u * tris) : 0u;
+  barrier();
+  if (gl_LocalInvocationIndex == 0u && sVertices > 0u) sBase = atomicAdd(counters[jobIndex], sVertices);
+  barrier();
+  if (tris == 0u) return;
 
+  int edges = edgeTable[cube];
   vec3 pos[12];
   vec3 nrm[12];
   for (int e = 0; e < 12; ++e) {
@@ -74,17 +94,19 @@ void main() {
     }
   }
 
-  uint maxVertices = params.grid.w;
+  // The host sized the range from the same table count; the guard only matters if they ever disagree.
+  uint capacity = job.range.y;
   int row = cube * 16;
-  for (int i = 0; i < 15 && triTable[row + i] >= 0; i += 3) {
-    uint base = atomicAdd(vertexCount, 3u);
-    // Past capacity: skip the writes, keep counting (cs_write_indirect clamps the draw).
-    if (base + 3u > maxVertices || base > maxVertices) continue;
-    int e0 = triTable[row + i];
-    int e1 = triTable[row + i + 2];
-    int e2 = triTable[row + i + 1];
-    vertices[base + 0u] = MeshVertex(vec4(pos[e0], 1.0), vec4(nrm[e0], 0.0));
-    vertices[base + 1u] = MeshVertex(vec4(pos[e1], 1.0), vec4(nrm[e1], 0.0));
-    vertices[base + 2u] = MeshVertex(vec4(pos[e2], 1.0), vec4(nrm[e2], 0.0));
+  for (uint t = 0u; t < tris; ++t) {
+    uint v = sBase + local + 3u * t;
+    if (v + 3u > capacity) break;
+    uint o = job.range.x + v;
+    int i = row + int(3u * t);
+    int e0 = triTable[i];
+    int e1 = triTable[i + 2];
+    int e2 = triTable[i + 1];
+    vertices[o + 0u] = MeshVertex(vec4(pos[e0], 1.0), vec4(nrm[e0], 0.0));
+    vertices[o + 1u] = MeshVertex(vec4(pos[e1], 1.0), vec4(nrm[e1], 0.0));
+    vertices[o + 2u] = MeshVertex(vec4(pos[e2], 1.0), vec4(nrm[e2], 0.0));
   }
 }

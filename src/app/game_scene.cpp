@@ -18,6 +18,7 @@
 #include "passes/dynamic_sky.h"
 #include "passes/render_data.h"
 #include "planet/mesh_export.h"
+#include "planet/planet_bench_report.h"
 #include "planet/planet_gpu.h"
 
 #include <GLFW/glfw3.h>
@@ -36,7 +37,7 @@ static_assert(static_cast<int>(DebugView::Motion) == static_cast<int>(passes::De
 
 GameScene::GameScene(const SceneContext& ctx)
     : options_(ctx.options),
-      sim_(game::SimOptions{ctx.options.grid, ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
+      sim_(game::SimOptions{planet::resolveGrid(ctx.options.grid, ctx.caps.software), ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
       size_(ctx.size), windowed_(ctx.windowed), backend_(ctx.backend), rendererName_(ctx.caps.renderer),
       shaders_(ctx.shaders), software_(ctx.caps.software) {
   passes::RendererOptions ro;
@@ -209,6 +210,8 @@ void GameScene::drawHud(double frameMs) {
   d.latitudeDeg = ll.x;
   d.longitudeDeg = ll.y;
   d.triangleCount = renderer_->triangleCount();
+  d.grid = sim_.density().size();
+  d.warning = planet_->poolError();
   d.renderer = backend_ + " | " + rendererName_;
   d.showHelp = showHelp_;
   hud_->render(d, renderer_->outputTexture(), size_);
@@ -226,6 +229,8 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["march_count"] = planet_->marchCount();
   j["triangle_count"] = renderer_->triangleCount();
   j["terrain_triangles"] = planet_->triangleCount();
+  j["terrain_mesh_bytes"] = planet_->meshBytes();
+  if (!planet_->poolError().empty()) j["terrain_pool_error"] = planet_->poolError();
   const glm::vec3 o = sim_.density().origin();
   j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()}};
   j["animation"] = {{"state", astronaut::gaitStateName(animation_->state())},
@@ -246,16 +251,8 @@ bool GameScene::writeExports(std::string& error) {
 
 std::string GameScene::benchReport(long frames) {
   std::string out;
-  // GPU march time per grid size (timer query on GPUs, glFinish + CPU clock on llvmpipe).
-  for (int n : {64, 128, 256}) {
-    planet::PlanetDensity d(n);
-    d.generate(options_.seed);
-    planet::PlanetGpu gpu(shaders_, n);
-    gpu.sync(d);
-    const double ms = planet::measureMarchMs(gpu, n >= 256 ? 3 : 10, software_);
-    out += nlohmann::json{{"item", "planet_march"}, {"grid", n}, {"gpu_ms", ms},
-                          {"timing", software_ ? "finish-cpu" : "gpu-timer-query"}}.dump() + "\n";
-  }
+  // Planet march, edit-to-remesh and mesh memory per grid size (timer query on GPUs, glFinish on llvmpipe).
+  out += planet::planetBenchLines(shaders_, options_.seed, software_);
   BenchInfo info{backend_, rendererName_, software_ ? "finish-cpu" : "gpu-queries", size_.x, size_.y, frames,
                  renderer_->triangleCount(), planet_->marchCount()};
   out += app::benchReport(renderer_->stats(), info).dump() + "\n";

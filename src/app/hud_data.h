@@ -29,6 +29,8 @@ struct HudData {
   double latitudeDeg = 0.0;
   double longitudeDeg = 0.0;
   std::uint64_t triangleCount = 0;
+  int grid = 0;               // density samples per axis; 0 = line omitted
+  std::string warning;        // e.g. the terrain pool could not grow; empty = omitted
   std::string renderer;       // backend / GL_RENDERER line
   bool showHelp = false;      // F1 toggles it (the app owns the flag)
   std::vector<HudPassTiming> passTimings; // empty: the section is omitted

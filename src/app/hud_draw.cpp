@@ -94,6 +94,14 @@ void drawInfoPanel(const HudData& d) {
     text(formatExposure(d.exposureAuto, d.exposureValue));
     text(formatLatLon(d.latitudeDeg, d.longitudeDeg));
     text(formatTriangles(d.triangleCount));
+    if (d.grid > 0) text("grid " + std::to_string(d.grid) + "^3");
+    if (!d.warning.empty()) {
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 220.0f);
+      ImGui::PushStyleColor(ImGuiCol_Text, kCarveColour);
+      ImGui::TextWrapped("%s", d.warning.c_str());
+      ImGui::PopStyleColor();
+      ImGui::PopTextWrapPos();
+    }
     if (!d.renderer.empty()) {
       // Renderer strings run long (llvmpipe adds its LLVM version): wrap instead of widening the panel.
       ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 220.0f);

@@ -119,7 +119,7 @@ const std::array kFlags = {
       return e; }},
   FlagSpec{"gl-info", "", "print the GL context and detected features as JSON and exit",
     [](Options& o, std::string_view) { o.glInfo = true; return std::string(); }},
-  FlagSpec{"grid", "N", "density grid resolution N^3, 32..256 (default 64)",
+  FlagSpec{"grid", "N", "density grid resolution N^3, 32..256 (default: 128 on a hardware GPU, 64 on llvmpipe)",
     [](Options& o, std::string_view v) { return parseInt(v, o.grid, kMinGrid, kMaxGrid); }},
   FlagSpec{"export-mesh", "FILE.ply", "write the GPU terrain mesh as binary PLY after the run",
     [](Options& o, std::string_view v) { return nonEmpty(o.exportMesh, v); }},

@@ -19,7 +19,7 @@ enum class SceneKind { Game, Pattern };
 inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMinGrid = 32;
 inline constexpr int kMaxGrid = 256;
-inline constexpr int kDefaultGrid = 64;
+inline constexpr int kDefaultGrid = 0; // 0: by machine (planet::defaultGrid: 64 on llvmpipe, 128 on a GPU)
 inline constexpr std::uint64_t kDefaultSeed = 1;
 
 struct Size {

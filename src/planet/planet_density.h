@@ -16,6 +16,10 @@ inline constexpr float kVolumeHalfExtent = 32.0f; // the volume spans [-32, 32]^
 inline constexpr float kBorderDensity = 40.0f;    // outermost sample ring, forces a closed mesh
 inline constexpr std::uint64_t kDefaultSeed = 1;  // the planet generate() builds unless told otherwise
 
+// The grid a run starts with unless --grid says otherwise: 64 on a software renderer (llvmpipe remeshes
+// on two CPU cores), 128 on a hardware GPU. requested > 0 wins.
+inline int resolveGrid(int requested, bool softwareRenderer) { return requested > 0 ? requested : softwareRenderer ? 64 : 128; }
+
 // Integer box of sample indices, inclusive min, exclusive max. Empty when any max <= min.
 struct DirtyBox {
   glm::ivec3 min{0};

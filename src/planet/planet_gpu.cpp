@@ -1,15 +1,17 @@
-// PlanetGpu: dirty-row density upload, the march/write-indirect graph passes, the fence-polled count
-// readback and the vertex-pulled indirect draws.
+// PlanetGpu: dirty-row density upload, per-chunk recount and range placement, the march/write-commands
+// graph passes and the multi-draw-indirect terrain draws.
 #include "planet/planet_gpu.h"
 
 #include "gl/debug_output.h"
+#include "passes/render_data.h"
 #include "planet/mc_tables.h"
 #include "planet/planet_density.h"
-#include "passes/render_data.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -18,17 +20,24 @@ namespace terranaut::planet {
 namespace {
 
 constexpr GLbitfield kReadbackBarriers = GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT;
+constexpr std::uint64_t kMaxPoolVertices = 0xFFFFFF00u; // commands address vertices with 32 bits
 
-gl::Buffer makeBuffer(std::size_t bytes, const void* data, const char* label, GLbitfield flags = GL_DYNAMIC_STORAGE_BIT) {
+gl::Buffer makeBuffer(std::size_t bytes, const void* data, const char* label,
+                      GLbitfield flags = GL_DYNAMIC_STORAGE_BIT) {
   return gl::Buffer(gl::BufferDesc{bytes, flags, data, label});
 }
 
-std::size_t checkedGrid(int n) {
+int checkedGrid(int n) {
   if (n < PlanetDensity::kMinGrid || n > PlanetDensity::kMaxGrid)
     throw std::invalid_argument("PlanetGpu: grid " + std::to_string(n) + " outside [" +
                                 std::to_string(PlanetDensity::kMinGrid) + ", " +
                                 std::to_string(PlanetDensity::kMaxGrid) + "]");
-  return static_cast<std::size_t>(n);
+  return n;
+}
+
+unsigned bricksPerChunk(const ChunkGrid& g) {
+  const unsigned b = static_cast<unsigned>(g.chunkCells()) / gpu::kLocalSize;
+  return b * b * b;
 }
 
 // The renderer's view block owns uniform binding 0 for the whole frame; the march params borrow it
@@ -39,7 +48,9 @@ public:
     glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, gpu::kParamsBinding, &previous_);
     glBindBufferBase(GL_UNIFORM_BUFFER, gpu::kParamsBinding, params);
   }
-  ~ParamsBinding() { glBindBufferBase(GL_UNIFORM_BUFFER, gpu::kParamsBinding, static_cast<GLuint>(previous_)); }
+  ~ParamsBinding() {
+    glBindBufferBase(GL_UNIFORM_BUFFER, gpu::kParamsBinding, static_cast<GLuint>(previous_));
+  }
   ParamsBinding(const ParamsBinding&) = delete;
   ParamsBinding& operator=(const ParamsBinding&) = delete;
 
@@ -49,46 +60,42 @@ private:
 
 } // namespace
 
-std::size_t PlanetGpu::autoMaxVertices(int n) {
-  const std::size_t cells = static_cast<std::size_t>(n - 1);
-  return 6u * 3u * cells * cells * 4u;
-}
-
-PlanetGpu::PlanetGpu(const gl::ShaderLoader& loader, int n, std::size_t maxVertices, std::size_t guardVertices)
-    : n_(n), maxVertices_(maxVertices ? maxVertices : autoMaxVertices(n)), guardVertices_(guardVertices),
+PlanetGpu::PlanetGpu(const gl::ShaderLoader& loader, int n, PlanetGpuOptions options)
+    : n_(checkedGrid(n)), options_(options), grid_(n, options.chunkCells), pool_(grid_.count()),
       march_(gl::Program::compute(loader, "planet/march.comp.glsl")),
-      writeIndirect_(gl::Program::compute(loader, "planet/write_indirect.comp.glsl")),
-      gbuffer_(gl::Program::graphics(loader, "planet/terrain_gbuffer.vert.glsl", "planet/terrain_gbuffer.frag.glsl")),
-      shadow_(gl::Program::graphics(loader, "planet/terrain_shadow.vert.glsl", "gbuffer/depth_only.frag.glsl")),
+      writeCommands_(gl::Program::compute(loader, "planet/write_commands.comp.glsl")),
+      gbuffer_(gl::Program::graphics(loader, "planet/terrain_gbuffer.vert.glsl",
+                                     "planet/terrain_gbuffer.frag.glsl")),
+      shadow_(
+          gl::Program::graphics(loader, "planet/terrain_shadow.vert.glsl", "gbuffer/depth_only.frag.glsl")),
       emptyVao_("planet.emptyVao") {
-  const std::size_t side = checkedGrid(n);
-  if (maxVertices_ > 0xFFFFFFF0u) throw std::invalid_argument("PlanetGpu: maxVertices exceeds the 32-bit counter");
-  const PlanetDensity probe(n); // only for the volume's origin and cell size, which depend on n alone
-  const gpu::MarchParams params =
-      gpu::makeMarchParams(n, probe.origin(), probe.cellSize(), static_cast<std::uint32_t>(maxVertices_));
-  const gpu::DrawArraysIndirectCommand empty{0, 1, 0, 0}; // draws nothing until the first march lands
-
+  // Job indices ride in gl_WorkGroupID.y, whose guaranteed range is 65535.
+  if (grid_.count() > 65535)
+    throw std::invalid_argument("PlanetGpu: more than 65535 chunks; use bigger chunks");
+  const std::size_t side = static_cast<std::size_t>(n);
+  const std::size_t chunks = static_cast<std::size_t>(grid_.count());
+  const std::vector<gpu::DrawArraysIndirectCommand> empty(chunks, {0, 1, 0, 0}); // draw nothing until marched
   density_ = makeBuffer(side * side * side * sizeof(float), nullptr, "planet.density");
   edgeTable_ = makeBuffer(sizeof(kEdgeTable), kEdgeTable.data(), "planet.edgeTable", 0);
   triTable_ = makeBuffer(sizeof(kTriangleTable), kTriangleTable.data(), "planet.triTable", 0);
-  params_ = makeBuffer(sizeof(params), &params, "planet.marchParams", 0);
-  vertices_ = makeBuffer((maxVertices_ + guardVertices_) * sizeof(MeshVertex), nullptr, "planet.vertices");
-  counter_ = makeBuffer(sizeof(std::uint32_t), nullptr, "planet.counter");
-  indirect_ = makeBuffer(sizeof(empty), &empty, "planet.indirect");
-  readback_ = makeBuffer(sizeof(empty), &empty, "planet.countReadback", GL_CLIENT_STORAGE_BIT);
+  params_ = makeBuffer(sizeof(gpu::MarchParams), nullptr, "planet.marchParams");
+  const std::vector<std::uint32_t> zeros(chunks, 0u);
+  counters_ = makeBuffer(chunks * sizeof(std::uint32_t), zeros.data(), "planet.jobCounters");
+  commands_ = makeBuffer(chunks * sizeof(gpu::DrawArraysIndirectCommand), empty.data(), "planet.commands");
+  jobBuffer_ = makeBuffer(chunks * sizeof(gpu::ChunkJob), nullptr, "planet.jobs");
 }
 
 void PlanetGpu::sync(PlanetDensity& density) {
   if (density.size() != n_)
     throw std::invalid_argument("PlanetGpu::sync: density grid " + std::to_string(density.size()) +
                                 " != mirror grid " + std::to_string(n_));
-  pollReadback();
   lastUpload_ = {};
   if (!uploadedOnce_ || density.isDirty()) {
-    uploadDirty(density, !uploadedOnce_);
+    const bool everything = !uploadedOnce_;
+    uploadDirty(density, everything);
     uploadedOnce_ = true;
+    schedule(density, everything);
     density.clearDirty();
-    marchScheduled_ = true;
   }
 }
 
@@ -97,7 +104,8 @@ void PlanetGpu::uploadDirty(const PlanetDensity& density, bool everything) {
   const DirtyBox box = everything ? DirtyBox{glm::ivec3(0), glm::ivec3(n_)} : density.dirty();
   const glm::ivec3 lo = glm::clamp(box.min, glm::ivec3(0), glm::ivec3(n_));
   const glm::ivec3 hi = glm::clamp(box.max, glm::ivec3(0), glm::ivec3(n_));
-  if (glm::any(glm::lessThanEqual(hi, lo))) return;
+  if (glm::any(glm::lessThanEqual(hi, lo)))
+    return;
   const float* data = density.data().data();
   auto upload = [&](std::size_t first, std::size_t count) {
     glNamedBufferSubData(density_.id(), static_cast<GLintptr>(first * sizeof(float)),
@@ -111,13 +119,66 @@ void PlanetGpu::uploadDirty(const PlanetDensity& density, bool everything) {
     upload(z0 * n * n, (z1 - z0) * n * n);
     return;
   }
-  for (std::size_t z = z0; z < z1; ++z) upload(n * (y0 + n * z), n * (y1 - y0));
+  for (std::size_t z = z0; z < z1; ++z)
+    upload(n * (y0 + n * z), n * (y1 - y0));
+}
+
+void PlanetGpu::schedule(const PlanetDensity& density, bool everything) {
+  lastRemesh_ = {};
+  const DirtyBox box = everything ? DirtyBox{glm::ivec3(0), glm::ivec3(n_)} : density.dirty();
+  const std::vector<int> touched = grid_.touched(box);
+  std::vector<std::uint32_t> counts;
+  // Threads only pay for themselves on big recounts (the first sync, a huge brush); an edit is a few chunks.
+  countChunkTriangles(gridOf(density), grid_, touched, counts, touched.size() > 64 ? 0 : 1);
+  for (const ChunkPool::Job& j : jobs_)
+    pool_.markPending(j.chunk); // scheduled but not marched yet
+  pool_.setCounts(touched, counts);
+  lastRemesh_.chunksTouched = touched.size();
+
+  if (const std::uint64_t need = pool_.place()) {
+    // Room for the surface plus an eighth for sculpting, or half again the old pool, whichever is more.
+    const std::uint64_t want = std::max(need + need / 8, pool_.capacity() + pool_.capacity() / 2);
+    if (growPool(want) || growPool(need)) {
+      pool_.relayout(vertices_.size() / sizeof(MeshVertex));
+      lastRemesh_.relayout = true;
+      poolError_.clear();
+    } else {
+      const std::string msg =
+          "terrain mesh pool cannot grow to " + std::to_string(need * sizeof(MeshVertex) >> 20) +
+          " MB: keeping the last good mesh of " + std::to_string(pool_.unplacedCount()) + " chunks";
+      if (msg != poolError_)
+        std::fprintf(stderr, "terranaut: %s\n", msg.c_str());
+      poolError_ = msg;
+    }
+  } else if (pool_.unplacedCount() == 0) {
+    poolError_.clear();
+  }
+  jobs_ = pool_.takeJobs(marchJobs_);
+  lastRemesh_.jobs = jobs_.size();
+  lastRemesh_.marchedJobs = marchJobs_;
+}
+
+bool PlanetGpu::growPool(std::uint64_t vertices) {
+  vertices = std::min(vertices, kMaxPoolVertices);
+  const std::size_t bytes = static_cast<std::size_t>(vertices) * sizeof(MeshVertex);
+  if (options_.maxPoolBytes && bytes > options_.maxPoolBytes)
+    return false;
+  while (glGetError() != GL_NO_ERROR) {
+  } // so the check below sees only this allocation's error
+  gl::Buffer grown = makeBuffer(bytes, nullptr, "planet.vertexPool", 0);
+  bool outOfMemory = false;
+  for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+    outOfMemory |= e == GL_OUT_OF_MEMORY;
+  if (outOfMemory)
+    return false;
+  vertices_ = std::move(grown); // GL keeps the old storage alive until the draws that read it are done
+  return true;
 }
 
 void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
   namespace rg = render_graph;
-  if (!marchScheduled_) return;
-  marchScheduled_ = false;
+  if (jobs_.empty())
+    return;
   ++marchCount_;
 
   auto* handles = graph.blackboard().tryGet<passes::GeometryBufferHandles>();
@@ -125,97 +186,108 @@ void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
   rg::BufferHandle vertices = entry && entry->vertices.valid()
                                   ? entry->vertices
                                   : graph.importBuffer("Planet.vertices", {vertices_.size()}, vertices_.id());
-  rg::BufferHandle indirect = entry && entry->indirect.valid()
+  rg::BufferHandle commands = entry && entry->indirect.valid()
                                   ? entry->indirect
-                                  : graph.importBuffer("Planet.indirect", {indirect_.size()}, indirect_.id());
-  rg::BufferHandle counter = graph.importBuffer("Planet.counter", {counter_.size()}, counter_.id());
+                                  : graph.importBuffer("Planet.indirect", {commands_.size()}, commands_.id());
+  rg::BufferHandle counters = graph.importBuffer("Planet.counters", {counters_.size()}, counters_.id());
 
   struct MarchData {
-    rg::BufferHandle counter, vertices;
+    rg::BufferHandle counters, vertices;
   };
   const MarchData& m = graph.addPass<MarchData>(
       "PlanetMC.march",
       [&](rg::PassBuilder& b, MarchData& d) {
-        d.counter = b.write(counter, rg::Usage::SsboWrite);
+        d.counters = b.write(counters, rg::Usage::SsboWrite);
         d.vertices = b.write(vertices, rg::Usage::SsboWrite);
         b.sideEffect();
       },
       [this](const MarchData&, rg::PassResources&) { recordMarch(); });
 
-  struct IndirectData {
-    rg::BufferHandle counter, indirect;
+  struct CommandData {
+    rg::BufferHandle counters, commands;
   };
-  const IndirectData& w = graph.addPass<IndirectData>(
-      "PlanetMC.writeIndirect",
-      [&](rg::PassBuilder& b, IndirectData& d) {
-        d.counter = b.read(m.counter, rg::Usage::SsboRead);
-        d.indirect = b.write(indirect, rg::Usage::SsboWrite);
+  const CommandData& w = graph.addPass<CommandData>(
+      "PlanetMC.writeCommands",
+      [&](rg::PassBuilder& b, CommandData& d) {
+        d.counters = b.write(m.counters, rg::Usage::SsboWrite); // reads the counts, then zeroes them
+        d.commands = b.write(commands, rg::Usage::SsboWrite);
         b.sideEffect();
       },
-      [this](const IndirectData&, rg::PassResources&) { recordWriteIndirect(); });
+      [this](const CommandData&, rg::PassResources&) { recordWriteCommands(); });
 
   if (entry) {
     entry->vertices = m.vertices;
-    entry->indirect = w.indirect;
+    entry->indirect = w.commands;
   }
 }
 
 void PlanetGpu::recordMarch() {
-  // Last frame's draws read the vertices and write_indirect read the counter: order our stores after them.
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  const std::uint32_t zero = 0;
-  glNamedBufferSubData(counter_.id(), 0, sizeof(zero), &zero);
+  std::vector<gpu::ChunkJob> gpuJobs;
+  gpuJobs.reserve(jobs_.size());
+  for (const ChunkPool::Job& j : jobs_) {
+    const CellBox c = grid_.cells(j.chunk);
+    gpuJobs.push_back(
+        {glm::ivec4(c.min, j.chunk), glm::ivec4(c.max, 0),
+         glm::uvec4(static_cast<unsigned>(j.first), static_cast<unsigned>(j.capacity), 0u, 0u)});
+  }
+  glNamedBufferSubData(jobBuffer_.id(), 0, static_cast<GLsizeiptr>(gpuJobs.size() * sizeof(gpu::ChunkJob)),
+                       gpuJobs.data());
+  const PlanetDensity probe(n_); // only for the volume's origin and cell size, which depend on n alone
+  const gpu::MarchParams params = gpu::makeMarchParams(
+      n_, probe.origin(), probe.cellSize(), static_cast<unsigned>(jobs_.size()), bricksPerChunk(grid_));
+  glNamedBufferSubData(params_.id(), 0, sizeof(params), &params);
+  recordedJobs_ = jobs_.size();
+  const std::size_t marched = marchJobs_;
+  jobs_.clear();
+  marchJobs_ = 0;
+  if (marched == 0)
+    return;
   march_.use();
   const ParamsBinding bound(params_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDensityBinding, density_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kEdgeTableBinding, edgeTable_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kTriTableBinding, triTable_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counter_.id());
-  const GLuint groups = gpu::marchGroups(n_);
-  glDispatchCompute(groups, groups, groups);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counters_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kJobBinding, jobBuffer_.id());
+  glDispatchCompute(bricksPerChunk(grid_), static_cast<GLuint>(marched), 1);
 }
 
-void PlanetGpu::recordWriteIndirect() {
-  writeIndirect_.use();
+void PlanetGpu::recordWriteCommands() {
+  if (recordedJobs_ == 0)
+    return;
+  writeCommands_.use();
   const ParamsBinding bound(params_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counter_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kIndirectBinding, indirect_.id());
-  glDispatchCompute(1, 1, 1);
-  // The count goes to a small buffer the host reads once the fence says the copy is done.
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  glCopyNamedBufferSubData(indirect_.id(), readback_.id(), 0, 0, sizeof(gpu::DrawArraysIndirectCommand));
-  readbackFence_ = gl::Fence::insert();
-  readbackPending_ = true;
-}
-
-void PlanetGpu::pollReadback() const {
-  if (!readbackPending_ || !readbackFence_.wait(0)) return;
-  gpu::DrawArraysIndirectCommand cmd{};
-  glGetNamedBufferSubData(readback_.id(), 0, sizeof(cmd), &cmd);
-  triangles_ = cmd.count / 3u;
-  readbackPending_ = false;
-  readbackFence_.reset();
-}
-
-std::uint64_t PlanetGpu::triangleCount() const {
-  pollReadback();
-  return triangles_;
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counters_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCommandBinding, commands_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kJobBinding, jobBuffer_.id());
+  glDispatchCompute(
+      static_cast<GLuint>((recordedJobs_ + gpu::kCommandGroupSize - 1) / gpu::kCommandGroupSize), 1, 1);
+  recordedJobs_ = 0;
 }
 
 passes::GeometryBuffers PlanetGpu::buffers() const {
-  return {vertices_.id(), vertices_.size(), indirect_.id(), indirect_.size()};
+  return {vertices_.id(), vertices_.size(), commands_.id(), commands_.size()};
+}
+
+std::size_t PlanetGpu::meshBytes() const {
+  return vertices_.size() + commands_.size() + counters_.size() + jobBuffer_.size();
 }
 
 void PlanetGpu::drawIndirect() const {
+  if (!vertices_)
+    return; // nothing marched yet
   GLint vao = 0;
   glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-  if (vao == 0) glBindVertexArray(emptyVao_.id()); // core profile draws need some VAO; no attributes
+  if (vao == 0)
+    glBindVertexArray(emptyVao_.id()); // core profile draws need some VAO; no attributes
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVertexPullBinding, vertices_.id());
-  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, indirect_.id());
-  glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_.id());
+  // One command per chunk; gl_VertexID starts at the command's first, so vertex pulling needs no offset.
+  glMultiDrawArraysIndirect(GL_TRIANGLES, nullptr, grid_.count(), sizeof(gpu::DrawArraysIndirectCommand));
   glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
-  if (vao == 0) glBindVertexArray(0);
+  if (vao == 0)
+    glBindVertexArray(0);
 }
 
 void PlanetGpu::drawGBuffer(GLuint viewUbo) {
@@ -230,23 +302,24 @@ void PlanetGpu::drawShadow(const glm::mat4& lightViewProj, int /*cascade: the pa
   drawIndirect();
 }
 
-gpu::DrawArraysIndirectCommand PlanetGpu::readIndirect() const {
+std::vector<gpu::DrawArraysIndirectCommand> PlanetGpu::readCommands() const {
   glMemoryBarrier(kReadbackBarriers);
-  gpu::DrawArraysIndirectCommand cmd{};
-  indirect_.read(&cmd, sizeof(cmd));
-  return cmd;
+  return commands_.readAll<gpu::DrawArraysIndirectCommand>();
 }
 
 std::vector<MeshVertex> PlanetGpu::readMesh() const {
-  const gpu::DrawArraysIndirectCommand cmd = readIndirect();
-  std::vector<MeshVertex> out(cmd.count);
-  if (!out.empty()) vertices_.read(out.data(), out.size() * sizeof(MeshVertex));
+  const std::vector<gpu::DrawArraysIndirectCommand> cmds = readCommands();
+  const std::vector<MeshVertex> pool = readPool();
+  std::vector<MeshVertex> out;
+  for (const gpu::DrawArraysIndirectCommand& c : cmds)
+    if (c.count && c.first + static_cast<std::size_t>(c.count) <= pool.size())
+      out.insert(out.end(), pool.begin() + c.first, pool.begin() + c.first + c.count);
   return out;
 }
 
-std::vector<MeshVertex> PlanetGpu::readVertexBuffer() const {
+std::vector<MeshVertex> PlanetGpu::readPool() const {
   glMemoryBarrier(kReadbackBarriers);
-  return vertices_.readAll<MeshVertex>();
+  return vertices_ ? vertices_.readAll<MeshVertex>() : std::vector<MeshVertex>{};
 }
 
 std::vector<float> PlanetGpu::readDensityMirror() const {
@@ -254,18 +327,26 @@ std::vector<float> PlanetGpu::readDensityMirror() const {
   return density_.readAll<float>();
 }
 
-void PlanetGpu::dispatchMarchNow() {
+void PlanetGpu::dispatchMarchNow(bool everything) {
   gl::ScopedDebugGroup group("PlanetMC.dispatchNow");
+  if (everything) { // every non-empty chunk, plus the zero commands of chunks scheduled empty
+    std::vector<ChunkPool::Job> all = pool_.allJobs();
+    all.insert(all.end(), jobs_.begin() + static_cast<std::ptrdiff_t>(marchJobs_), jobs_.end());
+    marchJobs_ = all.size() - (jobs_.size() - marchJobs_);
+    jobs_ = std::move(all);
+  }
+  if (jobs_.empty())
+    return;
   recordMarch();
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  recordWriteIndirect();
+  recordWriteCommands();
   glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-  marchScheduled_ = false;
   ++marchCount_;
 }
 
 double measureMarchMs(PlanetGpu& gpu, int iterations, bool finishCpu) {
-  if (iterations < 1) iterations = 1;
+  if (iterations < 1)
+    iterations = 1;
   gpu.dispatchMarchNow(); // warm-up: first-use shader compiles and allocations
   glFinish();
   double totalMs = 0.0;

@@ -1,18 +1,24 @@
-// PlanetGpu: the GPU mirror of PlanetDensity, the marching-cubes compute passes and the vertex-pulled
-// terrain drawer (G-buffer + shadow cascades, glDrawArraysIndirect). The CPU field stays the truth.
+// PlanetGpu: the GPU mirror of PlanetDensity and the chunked marching-cubes remesh. The volume's cells are
+// split into chunks (chunk_grid.h); an edit re-marches only the chunks its dirty box touches, each into its
+// own range of one pooled vertex buffer (chunk_pool.h), and the terrain is drawn with one
+// glMultiDrawArraysIndirect whose per-chunk commands the GPU writes. The CPU field stays the truth: the host
+// sizes each range from its own exact table count, so nothing is ever read back to draw.
 #pragma once
 
 #include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
-#include "planet/cpu_marcher.h"
-#include "planet/mc_gpu_layout.h"
 #include "passes/frame_inputs.h"
 #include "passes/renderer.h"
+#include "planet/chunk_grid.h"
+#include "planet/chunk_pool.h"
+#include "planet/cpu_marcher.h"
+#include "planet/mc_gpu_layout.h"
 #include "render_graph/render_graph.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace terranaut::planet {
@@ -25,30 +31,41 @@ struct UploadStats {
   std::size_t ranges = 0; // glNamedBufferSubData calls
 };
 
+// What the last sync() scheduled.
+struct RemeshStats {
+  std::size_t chunksTouched = 0; // chunks the dirty box reached (recounted)
+  std::size_t jobs = 0;          // chunks scheduled (touched, plus every chunk after a pool re-layout)
+  std::size_t marchedJobs = 0;   // of those, non-empty (the rest only get a zero command)
+  bool relayout = false;         // the pool grew (or was first sized) and every chunk re-marches
+};
+
+struct PlanetGpuOptions {
+  int chunkCells = ChunkGrid::kDefaultChunkCells;
+  // Pool size the GPU may not exceed, in bytes; 0 = whatever GL grants. Tests use it to stand in for
+  // GL_OUT_OF_MEMORY.
+  std::size_t maxPoolBytes = 0;
+};
+
 class PlanetGpu final : public passes::GeometryDrawer {
 public:
   static constexpr unsigned kVertexPullBinding = 3; // glsl/planet/terrain_layout.glsl
 
-  // Capacity for a heavily sculpted planet: 4x the triangles of a surface hugging all six volume faces.
-  static std::size_t autoMaxVertices(int n);
+  // Throws std::invalid_argument for a grid outside PlanetDensity's range or a bad chunk size.
+  PlanetGpu(const gl::ShaderLoader& loader, int n, PlanetGpuOptions options = {});
 
-  // maxVertices = 0 picks autoMaxVertices(n). guardVertices extra records sit past the capacity,
-  // never written by the march (tests fill them with a sentinel to prove it).
-  PlanetGpu(const gl::ShaderLoader& loader, int n, std::size_t maxVertices = 0, std::size_t guardVertices = 0);
-
-  // Uploads what changed since the last sync (the whole field the first time), clears the density's
-  // dirty box and schedules a march. Upload granularity: for every z-slab the dirty box touches, the
-  // contiguous run of full rows y0..y1-1 (one glNamedBufferSubData per slab, or one for the whole
-  // z-range when the box spans every row). Throws std::invalid_argument when density.size() != n.
+  // Uploads what changed since the last sync (the whole field the first time), recounts the chunks the
+  // dirty box touches, places their ranges (growing the pool when needed), clears the density's dirty box
+  // and schedules a march. Throws std::invalid_argument when density.size() != n.
   void sync(PlanetDensity& density);
-  // Adds "PlanetMC.march" + "PlanetMC.writeIndirect" when a march is scheduled; nothing otherwise.
+  // Adds "PlanetMC.march" + "PlanetMC.writeCommands" when a march is scheduled; nothing otherwise.
   // Uses this drawer's entry in the blackboard's GeometryBufferHandles when the renderer imported the
   // buffers (and stores the written versions back so the draws order after the march); imports them
   // itself otherwise. Both passes are side effects so a graph without draws still marches.
   void addMarchPass(render_graph::RenderGraph& graph);
-  bool marchScheduled() const { return marchScheduled_; }
+  bool marchScheduled() const { return !jobs_.empty(); }
   std::uint64_t marchCount() const { return marchCount_; }
   const UploadStats& lastUpload() const { return lastUpload_; }
+  const RemeshStats& lastRemesh() const { return lastRemesh_; }
 
   passes::GeometryBuffers buffers() const;
 
@@ -56,49 +73,58 @@ public:
   const char* name() const override { return "Planet"; }
   void drawGBuffer(GLuint viewUbo) override;
   void drawShadow(const glm::mat4& lightViewProj, int cascade) override;
-  // Triangles of the latest march whose readback has landed (a fence, polled here and in sync(), never
-  // waited on): lags the march by a frame or two, 0 before the first one lands.
-  std::uint64_t triangleCount() const override;
+  // The host's exact count for the current field (what the GPU draws once the scheduled march ran).
+  std::uint64_t triangleCount() const override { return pool_.triangles(); }
+
+  // Non-empty after the pool failed to grow (GL_OUT_OF_MEMORY or maxPoolBytes): the chunks that did not
+  // fit keep their last good mesh. Cleared when a later sync places everything.
+  const std::string& poolError() const { return poolError_; }
 
   // Synchronous read-backs (stall the pipeline): --export-mesh, tests, benchmarks.
-  std::vector<MeshVertex> readMesh() const;                // the drawn vertices (clamped count)
-  gpu::DrawArraysIndirectCommand readIndirect() const;
-  std::vector<MeshVertex> readVertexBuffer() const;        // capacity + guard records, raw
+  std::vector<MeshVertex> readMesh() const; // every chunk's drawn vertices, in chunk order
+  std::vector<gpu::DrawArraysIndirectCommand> readCommands() const;
+  std::vector<MeshVertex> readPool() const; // the whole pooled buffer, raw
   std::vector<float> readDensityMirror() const;
 
   int size() const { return n_; }
-  std::size_t maxVertices() const { return maxVertices_; }
-  std::size_t guardVertices() const { return guardVertices_; }
-  GLuint vertexBuffer() const { return vertices_.id(); }
+  const ChunkGrid& chunks() const { return grid_; }
+  const ChunkPool& pool() const { return pool_; }
+  GLuint poolBuffer() const { return vertices_.id(); }
+  std::size_t poolBytes() const { return vertices_.size(); }
+  std::size_t meshBytes() const; // pool + commands + counters + jobs
 
-  // Runs the two march kernels right now, outside any graph (benchmarks; the caller times them).
-  void dispatchMarchNow();
+  // Runs the march kernels right now, outside any graph (benchmarks and tests; the caller times them):
+  // the scheduled jobs, or with everything = true every non-empty chunk.
+  void dispatchMarchNow(bool everything = true);
 
 private:
   void uploadDirty(const PlanetDensity& density, bool everything);
-  void recordMarch();       // counter reset + cs_march
-  void recordWriteIndirect(); // cs_write_indirect + count readback copy + fence
-  void pollReadback() const;
+  void schedule(const PlanetDensity& density, bool everything);
+  bool growPool(std::uint64_t vertices);
+  void recordMarch();         // jobs upload + cs_march
+  void recordWriteCommands(); // cs_write_commands
   void drawIndirect() const;
 
   int n_;
-  std::size_t maxVertices_;
-  std::size_t guardVertices_;
-  gl::Program march_, writeIndirect_, gbuffer_, shadow_;
-  gl::Buffer density_, edgeTable_, triTable_, params_, vertices_, counter_, indirect_, readback_;
+  PlanetGpuOptions options_;
+  ChunkGrid grid_;
+  ChunkPool pool_;
+  gl::Program march_, writeCommands_, gbuffer_, shadow_;
+  gl::Buffer density_, edgeTable_, triTable_, params_, vertices_, counters_, commands_, jobBuffer_;
   gl::VertexArray emptyVao_;
+  std::vector<ChunkPool::Job> jobs_; // scheduled, taken by recordMarch
+  std::size_t marchJobs_ = 0;        // jobs_ [0, marchJobs_) are non-empty
+  std::size_t recordedJobs_ = 0;     // jobs of the last recordMarch (for cs_write_commands)
   bool uploadedOnce_ = false;
-  bool marchScheduled_ = false;
   std::uint64_t marchCount_ = 0;
   UploadStats lastUpload_;
-  mutable gl::Fence readbackFence_;
-  mutable bool readbackPending_ = false;
-  mutable std::uint64_t triangles_ = 0;
+  RemeshStats lastRemesh_;
+  std::string poolError_;
 };
 
-// GPU time of one march (cs_march + cs_write_indirect) in milliseconds, averaged over `iterations`
-// after one warm-up. finishCpu = true brackets each march with glFinish and a steady clock (llvmpipe,
-// whose timer queries are not meaningful); false uses a GL_TIME_ELAPSED query per march.
+// GPU time of one full march (cs_march + cs_write_commands over every non-empty chunk) in milliseconds,
+// averaged over `iterations` after one warm-up. finishCpu = true brackets each march with glFinish and a
+// steady clock (llvmpipe, whose timer queries are not meaningful); false uses a GL_TIME_ELAPSED query.
 double measureMarchMs(PlanetGpu& gpu, int iterations, bool finishCpu);
 
 } // namespace terranaut::planet

@@ -31,7 +31,7 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(o.frames);
   EXPECT_EQ(o.seed, kDefaultSeed);
   EXPECT_FALSE(o.seedGiven);
-  EXPECT_EQ(o.grid, 64);
+  EXPECT_EQ(o.grid, 0) << "0: the grid follows the machine (planet::resolveGrid)";
   EXPECT_EQ(o.view, DebugView::Final);
   EXPECT_EQ(o.scene, SceneKind::Game);
   EXPECT_EQ(o.astronautFix, AstronautFix::None);

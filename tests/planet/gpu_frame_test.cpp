@@ -1,5 +1,5 @@
 // PlanetGpu per frame: march only on dirty frames, dirty-row upload equal to the CPU field, graph
-// barriers between march, write_indirect and the draws, fence-polled count, G-buffer/shadow draws and
+// barriers between march, write_commands and the draws, the host's triangle count, G-buffer/shadow draws and
 // the full renderer with the planet plugged in.
 #include "gl/debug_output.h"
 #include "gl/readback.h"
@@ -49,15 +49,17 @@ TEST(PlanetGpuFrame, CleanFramesDoNotMarch) {
   EXPECT_EQ(gpu.marchCount(), 0u);
   const std::vector<std::string> first = env.frame(gpu, d);
   EXPECT_EQ(gpu.marchCount(), 1u);
-  EXPECT_EQ(first, (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect"}));
-  for (int i = 0; i < 5; ++i) EXPECT_TRUE(env.frame(gpu, d).empty()) << "clean frame " << i << " marched";
+  EXPECT_EQ(first, (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeCommands"}));
+  for (int i = 0; i < 5; ++i)
+    EXPECT_TRUE(env.frame(gpu, d).empty()) << "clean frame " << i << " marched";
   EXPECT_EQ(gpu.marchCount(), 1u);
   EXPECT_EQ(gpu.lastUpload().bytes, 0u);
 
   ASSERT_TRUE(d.edit(glm::vec3(0.0f, 20.0f, 0.0f), 3.0f, 5.0f));
   env.frame(gpu, d);
   EXPECT_EQ(gpu.marchCount(), 2u);
-  for (int i = 0; i < 3; ++i) env.frame(gpu, d);
+  for (int i = 0; i < 3; ++i)
+    env.frame(gpu, d);
   EXPECT_EQ(gpu.marchCount(), 2u);
   EXPECT_NO_GL_ERRORS();
 }
@@ -121,18 +123,21 @@ TEST(PlanetGpuFrame, GraphOrdersDrawsAfterTheMarchWithBarriers) {
       },
       [](const Empty&, rg::PassResources&) {});
   graph.compile();
-  EXPECT_EQ(graph.executionOrder(), (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect", "Draw"}));
-  EXPECT_TRUE(graph.barriersBefore("PlanetMC.writeIndirect") & GL_SHADER_STORAGE_BARRIER_BIT);
+  EXPECT_EQ(graph.executionOrder(),
+            (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeCommands", "Draw"}));
+  EXPECT_TRUE(graph.barriersBefore("PlanetMC.writeCommands") & GL_SHADER_STORAGE_BARRIER_BIT);
   const GLbitfield draw = graph.barriersBefore("Draw");
   EXPECT_TRUE(draw & GL_COMMAND_BARRIER_BIT) << rg::barrierBitsToString(draw);
-  // glMemoryBarrier is global: the one before writeIndirect already makes the march's vertex stores
+  // glMemoryBarrier is global: the one before writeCommands already makes the march's vertex stores
   // visible to the vertex pull, and the graph does not repeat it.
-  EXPECT_TRUE((graph.barriersBefore("PlanetMC.writeIndirect") | draw) & GL_SHADER_STORAGE_BARRIER_BIT);
+  EXPECT_TRUE((graph.barriersBefore("PlanetMC.writeCommands") | draw) & GL_SHADER_STORAGE_BARRIER_BIT);
   graph.execute();
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(PlanetGpuFrame, TriangleCountArrivesThroughTheFence) {
+// The host's table count is the drawn count, with no read-back: right after the first march it equals
+// what the GPU wrote.
+TEST(PlanetGpuFrame, TriangleCountIsTheHostsExactCount) {
   REQUIRE_GL();
   PlanetDensity d(48);
   d.generate(kDefaultSeed);
@@ -140,8 +145,8 @@ TEST(PlanetGpuFrame, TriangleCountArrivesThroughTheFence) {
   EXPECT_EQ(gpu.triangleCount(), 0u);
   GraphEnv env;
   env.frame(gpu, d);
-  glFinish(); // the fence has signalled now; the poll must pick the count up without a read stall
   EXPECT_EQ(gpu.triangleCount(), gpu.readMesh().size() / 3);
+  EXPECT_EQ(gpu.triangleCount(), countTriangles(gridOf(d)));
   EXPECT_GT(gpu.triangleCount(), 0u);
   EXPECT_NO_GL_ERRORS();
 }
@@ -187,10 +192,12 @@ TEST(PlanetGpuFrame, DrawsTheGBufferAndShadowDepth) {
   fbo.attachColor(2, material);
   fbo.attachColor(3, motion);
   fbo.attachDepth(depth);
-  fbo.setDrawBuffers({GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3});
+  fbo.setDrawBuffers(
+      {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3});
   ASSERT_TRUE(fbo.complete());
   const float zero[4] = {0, 0, 0, 0};
-  for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(fbo.id(), GL_COLOR, i, zero);
+  for (int i = 0; i < 4; ++i)
+    glClearNamedFramebufferfv(fbo.id(), GL_COLOR, i, zero);
   glClearNamedFramebufferfv(fbo.id(), GL_DEPTH, 0, zero);
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
@@ -215,7 +222,8 @@ TEST(PlanetGpuFrame, DrawsTheGBufferAndShadowDepth) {
   std::set<std::uint32_t> colours;
   int greenish = 0, covered = 0;
   for (int i = 0; i < kW * kH; ++i) {
-    if (rgba[i * 4 + 3] == 0) continue;
+    if (rgba[i * 4 + 3] == 0)
+      continue;
     ++covered;
     colours.insert(rgba[i * 4] | rgba[i * 4 + 1] << 8 | rgba[i * 4 + 2] << 16);
     greenish += rgba[i * 4 + 1] > rgba[i * 4] + 20;
@@ -262,7 +270,8 @@ TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
   opts.timing = rg::TimingMode::Off;
   passes::Renderer renderer(testing::shaderLoader(), {96, 64}, opts);
   renderer.addGeometry(&gpu, [&gpu] { return gpu.buffers(); });
-  renderer.addHook(passes::HookStage::PreGeometry, [&gpu](rg::RenderGraph& g, const passes::FrameInputs&) { gpu.addMarchPass(g); });
+  renderer.addHook(passes::HookStage::PreGeometry,
+                   [&gpu](rg::RenderGraph& g, const passes::FrameInputs&) { gpu.addMarchPass(g); });
   passes::FrameInputs in;
   in.camera.position = glm::vec3(0.0f, 0.0f, 48.0f);
   in.camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
@@ -273,7 +282,7 @@ TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
   const std::vector<std::string> order = renderer.lastExecutionOrder();
   ASSERT_GE(order.size(), 3u);
   EXPECT_EQ(order[0], "PlanetMC.march");
-  EXPECT_EQ(order[1], "PlanetMC.writeIndirect");
+  EXPECT_EQ(order[1], "PlanetMC.writeCommands");
   EXPECT_EQ(order[2], "Shadow.cascade0");
   const std::vector<std::uint8_t> img = gl::readTextureRgba8TopFirst(renderer.outputTexture(), 96, 64);
   const int centre = (32 * 96 + 48) * 4;

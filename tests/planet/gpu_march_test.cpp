@@ -1,5 +1,5 @@
 // GPU marching cubes against the CPU reference: same triangle count and vertex set on the default planet
-// and after 200 seeded edits, unit normals, a closed mesh, and the capacity clamp with a guard region.
+// and after 200 seeded edits, unit normals and a closed mesh (the chunk cases are in gpu_chunk_test.cpp).
 #include "gl/debug_output.h"
 #include "planet/mesh_tools.h"
 #include "planet/planet_density.h"
@@ -35,7 +35,6 @@ void expectMatchesCpu(const PlanetGpu& gpu, const PlanetDensity& d) {
   const std::vector<MeshVertex> gpuMesh = gpu.readMesh();
   const std::vector<MeshVertex> cpuMesh = marchCubes(d);
   ASSERT_FALSE(cpuMesh.empty());
-  ASSERT_LE(cpuMesh.size(), gpu.maxVertices()) << "test planet must fit the default capacity";
   const SoupComparison c = compareSoups(gpuMesh, cpuMesh, 1e-4f * d.cellSize());
   EXPECT_TRUE(c.sameTriangleCount()) << c.trianglesA << " GPU vs " << c.trianglesB << " CPU triangles";
   EXPECT_TRUE(c.sameVertexSet()) << c.unmatchedA << " GPU / " << c.unmatchedB << " CPU vertices unmatched";
@@ -53,7 +52,8 @@ void expectUnitNormalsAndClosed(const std::vector<MeshVertex>& mesh, float cell)
   }
   const WeldedMesh welded = weldVertices(mesh, 1e-4f * cell);
   const ClosednessReport r = checkClosed(welded);
-  EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary, " << r.nonManifoldEdges << " non-manifold of " << r.edges;
+  EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary, " << r.nonManifoldEdges << " non-manifold of "
+                        << r.edges;
   EXPECT_TRUE(r.consistent) << r.sameDirectionEdges << " edges traversed twice the same way";
 }
 
@@ -78,13 +78,16 @@ TEST(PlanetGpu, MatchesCpuAfter200SeededEdits) {
   GraphEnv env;
   env.frame(gpu, d);
   std::mt19937 rng(2024);
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), rad(1.5f, 5.0f), str(2.0f, 9.0f), dist(12.0f, 34.0f);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), rad(1.5f, 5.0f), str(2.0f, 9.0f),
+      dist(12.0f, 34.0f);
   for (int i = 0; i < 200; ++i) {
     glm::vec3 dir(unit(rng), unit(rng), unit(rng));
-    if (glm::length(dir) < 1e-3f) dir = glm::vec3(1.0f, 0.0f, 0.0f);
+    if (glm::length(dir) < 1e-3f)
+      dir = glm::vec3(1.0f, 0.0f, 0.0f);
     const glm::vec3 center = glm::normalize(dir) * dist(rng); // some land past the volume bounds
     ASSERT_TRUE(d.edit(center, rad(rng), (i % 3 == 0 ? -1.0f : 1.0f) * str(rng)));
-    if (i % 7 == 6) env.frame(gpu, d); // several edits per frame, as a held brush does
+    if (i % 7 == 6)
+      env.frame(gpu, d); // several edits per frame, as a held brush does
   }
   env.frame(gpu, d);
   expectMatchesCpu(gpu, d);
@@ -92,42 +95,6 @@ TEST(PlanetGpu, MatchesCpuAfter200SeededEdits) {
   const std::vector<float> mirror = gpu.readDensityMirror();
   ASSERT_EQ(mirror.size(), d.data().size());
   EXPECT_EQ(std::memcmp(mirror.data(), d.data().data(), mirror.size() * sizeof(float)), 0);
-  EXPECT_NO_GL_ERRORS();
-}
-
-TEST(PlanetGpu, CapacityClampsTheDrawAndNeverWritesPastIt) {
-  REQUIRE_GL();
-  PlanetDensity d(64);
-  d.generate(kDefaultSeed);
-  const std::size_t need = countTriangles(gridOf(d)) * 3;
-  constexpr std::size_t kCapacity = 1000; // not a multiple of 3: the draw rounds down to 999
-  constexpr std::size_t kGuard = 512;
-  ASSERT_GT(need, kCapacity + kGuard);
-  PlanetGpu gpu(testing::shaderLoader(), d.size(), kCapacity, kGuard);
-  ASSERT_EQ(gpu.maxVertices(), kCapacity);
-
-  // Every record, capacity and guard alike, starts as the sentinel; only the first 999 may change.
-  const float kSentinel = -12345.5f;
-  glClearNamedBufferData(gpu.vertexBuffer(), GL_R32F, GL_RED, GL_FLOAT, &kSentinel);
-  GraphEnv env;
-  env.frame(gpu, d);
-
-  const gpu::DrawArraysIndirectCommand cmd = gpu.readIndirect();
-  EXPECT_EQ(cmd.count, kCapacity - kCapacity % 3);
-  EXPECT_EQ(cmd.instanceCount, 1u);
-  EXPECT_EQ(cmd.first, 0u);
-  EXPECT_EQ(cmd.baseInstance, 0u);
-  EXPECT_EQ(gpu.readMesh().size(), cmd.count);
-
-  const std::vector<MeshVertex> raw = gpu.readVertexBuffer();
-  ASSERT_EQ(raw.size(), kCapacity + kGuard);
-  auto isSentinel = [&](const MeshVertex& v) {
-    for (int k = 0; k < 4; ++k)
-      if (v.position[k] != kSentinel || v.normal[k] != kSentinel) return false;
-    return true;
-  };
-  for (std::size_t i = 0; i < cmd.count; ++i) ASSERT_FALSE(isSentinel(raw[i])) << "drawn vertex " << i << " unwritten";
-  for (std::size_t i = cmd.count; i < raw.size(); ++i) ASSERT_TRUE(isSentinel(raw[i])) << "record " << i << " overwritten";
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -139,6 +106,7 @@ TEST(PlanetGpu, RejectsAMismatchedGrid) {
   EXPECT_THROW(gpu.sync(d), std::invalid_argument);
   EXPECT_TRUE(d.isDirty()) << "a rejected sync must not consume the dirty box";
   EXPECT_THROW(PlanetGpu(testing::shaderLoader(), 8), std::invalid_argument);
+  EXPECT_THROW(PlanetGpu(testing::shaderLoader(), 64, {6, 0}), std::invalid_argument);
   EXPECT_NO_GL_ERRORS();
 }
 

@@ -40,7 +40,7 @@ TEST_P(McShader, CompilesWithGlslang) {
   EXPECT_EQ(testing::runCommand("glslangValidator -S comp '" + out.string() + "'", &log), 0) << log;
 }
 
-INSTANTIATE_TEST_SUITE_P(Planet, McShader, ::testing::Values("march.comp.glsl", "write_indirect.comp.glsl"));
+INSTANTIATE_TEST_SUITE_P(Planet, McShader, ::testing::Values("march.comp.glsl", "write_commands.comp.glsl"));
 
 TEST(McLayout, GlslBindingsMatchTheCppMirror) {
   const std::string layout = readText(testing::sourceDir() / "glsl" / "planet" / "mc_layout.glsl");
@@ -56,17 +56,19 @@ TEST(McLayout, GlslBindingsMatchTheCppMirror) {
   EXPECT_EQ(bindingOf("TriTableBuffer"), static_cast<int>(gpu::kTriTableBinding));
   EXPECT_EQ(bindingOf("VertexBuffer"), static_cast<int>(gpu::kVertexBinding));
   EXPECT_EQ(bindingOf("CounterBuffer"), static_cast<int>(gpu::kCounterBinding));
-  EXPECT_EQ(bindingOf("IndirectBuffer"), static_cast<int>(gpu::kIndirectBinding));
+  EXPECT_EQ(bindingOf("CommandBuffer"), static_cast<int>(gpu::kCommandBinding));
+  EXPECT_EQ(bindingOf("JobBuffer"), static_cast<int>(gpu::kJobBinding));
+  EXPECT_TRUE(std::regex_search(layout, std::regex(R"(struct ChunkJob \{\s*ivec4 cellMin;[^\n]*\n\s*ivec4 cellMax;[^\n]*\n\s*uvec4 range;)")));
   // The params block's member order and types, as the C++ struct has them.
   EXPECT_TRUE(std::regex_search(layout, std::regex(R"(uniform MarchParams \{\s*uvec4 grid;[^\n]*\n\s*vec4 originCell;)")));
   const std::string march = readText(testing::sourceDir() / "glsl" / "planet" / "march.comp.glsl");
   EXPECT_NE(march.find("local_size_x = " + std::to_string(gpu::kLocalSize) + ", local_size_y = " + std::to_string(gpu::kLocalSize) +
                        ", local_size_z = " + std::to_string(gpu::kLocalSize)),
             std::string::npos);
-  const gpu::MarchParams p = gpu::makeMarchParams(64, glm::vec3(-32.0f), 64.0f / 63.0f, 1000u);
-  EXPECT_EQ(p.grid, glm::uvec4(64, 63, 0, 1000));
-  EXPECT_EQ(gpu::marchGroups(64), 16u);
-  EXPECT_EQ(gpu::marchGroups(33), 8u);
+  const std::string commands = readText(testing::sourceDir() / "glsl" / "planet" / "write_commands.comp.glsl");
+  EXPECT_NE(commands.find("local_size_x = " + std::to_string(gpu::kCommandGroupSize) + ")"), std::string::npos);
+  const gpu::MarchParams p = gpu::makeMarchParams(64, glm::vec3(-32.0f), 64.0f / 63.0f, 12u, 64u);
+  EXPECT_EQ(p.grid, glm::uvec4(64, 63, 12, 64));
 }
 
 } // namespace
