@@ -232,9 +232,11 @@ void PlanetGpu::recordMarch() {
   }
   glNamedBufferSubData(jobBuffer_.id(), 0, static_cast<GLsizeiptr>(gpuJobs.size() * sizeof(gpu::ChunkJob)),
                        gpuJobs.data());
-  const PlanetDensity probe(n_); // only for the volume's origin and cell size, which depend on n alone
+  // Origin and cell size depend on n alone: PlanetDensity's own expression, without building a 64 MB
+  // probe volume per march at 256^3.
+  const float cell = 2.0f * kVolumeHalfExtent / static_cast<float>(n_ - 1);
   const gpu::MarchParams params = gpu::makeMarchParams(
-      n_, probe.origin(), probe.cellSize(), static_cast<unsigned>(jobs_.size()), bricksPerChunk(grid_));
+      n_, glm::vec3(-kVolumeHalfExtent), cell, static_cast<unsigned>(jobs_.size()), bricksPerChunk(grid_));
   glNamedBufferSubData(params_.id(), 0, sizeof(params), &params);
   recordedJobs_ = jobs_.size();
   const std::size_t marched = marchJobs_;
