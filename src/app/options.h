@@ -15,11 +15,12 @@ enum class Backend { Auto, Glfw, Egl, OSMesa };
 enum class AstronautFix { None, Fbx2Gltf };
 enum class DebugView { Final, Albedo, Normal, Depth, Shadow, Cascades, Sky, Lit, Ao, Motion };
 enum class SceneKind { Game, Pattern };
+enum class QualityLevel { Low, Medium, High }; // mirrors passes::Quality (src/passes/quality.h)
 
 inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMinGrid = 32;
 inline constexpr int kMaxGrid = 256;
-inline constexpr int kDefaultGrid = 64;
+inline constexpr int kDefaultGrid = 0; // 0: by machine (planet::defaultGrid: 64 on llvmpipe, 128 on a GPU)
 inline constexpr std::uint64_t kDefaultSeed = 1;
 
 struct Size {
@@ -61,6 +62,7 @@ struct Options {
   SceneKind scene = SceneKind::Game;
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
+  std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
   std::string save;     // --save FILE: write the game there at the end of the run
   std::string load;     // --load FILE: start from this save
   std::string dataDir;  // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
@@ -87,5 +89,6 @@ std::string_view backendName(Backend b);
 std::string_view debugViewName(DebugView v);
 std::string_view sceneName(SceneKind s);
 std::string_view astronautFixName(AstronautFix f);
+std::string_view qualityLevelName(QualityLevel q);
 
 } // namespace terranaut::app

@@ -19,6 +19,10 @@ inline constexpr std::uint64_t kDefaultSeed = 1;  // the planet generate() build
 // from the regenerated seed planet and refuse to decode against another generator (game/save_file.h).
 inline constexpr std::uint32_t kGeneratorVersion = 1;
 
+// The grid a run starts with unless --grid says otherwise: 64 on a software renderer (llvmpipe remeshes
+// on two CPU cores), 128 on a hardware GPU. requested > 0 wins.
+inline int resolveGrid(int requested, bool softwareRenderer) { return requested > 0 ? requested : softwareRenderer ? 64 : 128; }
+
 // Integer box of sample indices, inclusive min, exclusive max. Empty when any max <= min.
 struct DirtyBox {
   glm::ivec3 min{0};
