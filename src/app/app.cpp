@@ -10,6 +10,7 @@
 #include "app/progress_line.h"
 #include "app/startup_profile.h"
 #include "app/options.h"
+#include "app/output_check.h"
 #include "app/scene_factory.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
@@ -19,10 +20,14 @@
 #include "gl/readback.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
+#include "io/atomic_write.h"
 
 #include <GLFW/glfw3.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <new>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -41,18 +46,6 @@ platform::Backend toPlatform(Backend b) {
   case Backend::Auto: break;
   }
   return platform::Backend::Auto;
-}
-
-bool parentWritable(const std::string& path, std::string& why) {
-  if (path.empty()) return true;
-  auto parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(parent, ec)) {
-    why = "output directory does not exist: " + parent.string();
-    return false;
-  }
-  return true;
 }
 
 struct RunContext {
@@ -78,13 +71,14 @@ void appendTrace(std::string& trace, long frame, const Scene& scene) {
   nlohmann::json j;
   j["frame"] = frame;
   scene.traceFrame(j);
-  trace += j.dump() + "\n";
+  trace += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"; // paths need not be UTF-8
 }
 
 // Screenshot, trace and state dump, written only after the last frame (atomically: no partial files).
 int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 size, const std::string& trace) {
   glFinish();
   std::string err;
+  io::OutputBatch batch; // every file below is staged, and renamed into place only if all succeed
   if (!rc.opt.screenshot.empty()) {
     auto pixels = gl::readTextureRgba8TopFirst(scene.outputTexture(), size.x, size.y);
     if (!writePng(rc.opt.screenshot, size.x, size.y, pixels, &err)) {
@@ -105,10 +99,14 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
     nlohmann::json j;
     baseState(rc, frames, j);
     scene.dumpState(j);
-    if (!writeFileAtomic(rc.opt.dumpState, j.dump(2) + "\n", &err)) {
+    if (!writeFileAtomic(rc.opt.dumpState, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", &err)) {
       std::fprintf(stderr, "terranaut: %s\n", err.c_str());
       return kExitAsset;
     }
+  }
+  if (!batch.commit(&err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
   }
   if (gl::debugErrorCount() > 0)
     std::fprintf(stderr, "terranaut: %d GL debug error(s), last: %s\n", gl::debugErrorCount(), gl::lastDebugError().c_str());
@@ -194,7 +192,7 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
 
 } // namespace
 
-int runApp(int argc, const char* const* argv) {
+static int runAppUnchecked(int argc, const char* const* argv) {
   StartupProfile startup;
   startup.mark("options and script");
   OptionsResult parsed = parseOptions(argc, argv);
@@ -207,12 +205,9 @@ int runApp(int argc, const char* const* argv) {
     std::cout << helpText();
     return kExitOk;
   }
-  std::string why;
-  for (const auto* out : {&opt.screenshot, &opt.dumpState, &opt.trace, &opt.exportMesh, &opt.exportDensity, &opt.dumpGraph}) {
-    if (!parentWritable(*out, why)) {
-      std::fprintf(stderr, "terranaut: %s\n", why.c_str());
-      return kExitUsage;
-    }
+  if (const std::string why = checkOutputPaths(outputPaths(opt), inputPaths(opt)); !why.empty()) {
+    std::fprintf(stderr, "terranaut: %s\n", why.c_str());
+    return kExitUsage;
   }
   std::optional<platform::ScriptPlayer> script;
   const std::string scriptPath =
@@ -282,6 +277,9 @@ int runApp(int argc, const char* const* argv) {
                           {"rejected", programCache.stats().rejected},
                           {"stored", programCache.stats().stored},
                           {"parallel_compile", batch.parallel()}});
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "terranaut: out of memory creating the scene at %dx%d\n", size.x, size.y);
+    return kExitGl;
   } catch (const gl::ShaderError& e) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;
@@ -292,9 +290,30 @@ int runApp(int argc, const char* const* argv) {
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  int rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+  int rcode = kExitOk;
+  try {
+    rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "terranaut: out of memory running at %dx%d\n", size.x, size.y);
+    rcode = kExitGl;
+  }
   scene.reset();
   return rcode;
+}
+
+// stdout carries --gl-info, --help and --bench: a write error there (--gl-info > /dev/full) must not
+// exit 0, so the stream is flushed and checked before the exit code is final.
+int runApp(int argc, const char* const* argv) {
+  int code = runAppUnchecked(argc, argv);
+  errno = 0;
+  std::cout.flush(); // the first failing write sets errno (ENOSPC for /dev/full)
+  const int coutErrno = errno;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    if (coutErrno) errno = coutErrno;
+    std::fprintf(stderr, "terranaut: cannot write to standard output: %s\n", errno ? std::strerror(errno) : "write error");
+    if (code == kExitOk) code = kExitAsset;
+  }
+  return code;
 }
 
 } // namespace terranaut::app

@@ -1,29 +1,11 @@
-// writeFileAtomic implementation.
+// writeFileAtomic: the app's text outputs go through io::writeFileAtomic (unique temporary, fsync,
+// rename; staged while an io::OutputBatch is alive).
 #include "app/atomic_file.h"
 
-#include <fstream>
-#include <unistd.h>
+#include "io/atomic_write.h"
 
 namespace terranaut::app {
 bool writeFileAtomic(const std::filesystem::path& path, const std::string& contents, std::string* error) {
-  auto tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f || !f.write(contents.data(), static_cast<std::streamsize>(contents.size())) || !f.flush()) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      if (error) *error = "cannot write " + path.string();
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    if (error) *error = "cannot write " + path.string() + ": " + ec.message();
-    return false;
-  }
-  return true;
+  return io::writeFileAtomic(path, contents, error);
 }
 } // namespace terranaut::app

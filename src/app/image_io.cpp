@@ -1,6 +1,8 @@
 // PNG encode/decode through stb (implementations live in the system libstb).
 #include "app/image_io.h"
 
+#include "io/atomic_write.h"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -38,28 +40,7 @@ bool writePng(const std::filesystem::path& path, int width, int height, std::spa
   if (!stbi_write_png_to_func(appendBytes, &encoded, width, height, 4, rgba.data(), width * 4) || encoded.empty())
     return fail(error, name + ": PNG encoding failed");
 
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(static_cast<long>(getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(error, name + ": cannot open for writing");
-    out.write(reinterpret_cast<const char*>(encoded.data()), static_cast<std::streamsize>(encoded.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      return fail(error, name + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return fail(error, name + ": cannot move into place: " + ec.message());
-  }
-  return true;
+  return io::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()), error);
 }
 
 bool writePng(const std::filesystem::path& path, const Image& image, std::string* error) {

@@ -77,6 +77,10 @@ std::string parseSize(Options& o, std::string_view s) {
   Size size;
   if (!parseInt(s.substr(0, x), size.width, 1, kMaxImageSize).empty()) return bad;
   if (!parseInt(s.substr(x + 1), size.height, 1, kMaxImageSize).empty()) return bad;
+  // Each side may be up to 16384, but not both: 16384x16384 needs tens of GB of render targets.
+  if (std::int64_t(size.width) * size.height > kMaxPixels)
+    return io::quoteToken(s) + " is " + std::to_string(std::int64_t(size.width) * size.height) +
+           " pixels, more than the limit of " + std::to_string(kMaxPixels) + " (7680x4320)";
   o.size = size;
   return {};
 }

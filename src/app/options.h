@@ -17,6 +17,7 @@ enum class DebugView { Final, Albedo, Normal, Depth, Shadow, Cascades, Sky, Lit,
 enum class SceneKind { Game, Pattern };
 
 inline constexpr int kMaxImageSize = 16384;
+inline constexpr std::int64_t kMaxPixels = 7680 * 4320; // width * height (8K UHD)
 inline constexpr int kMinGrid = 32;
 inline constexpr int kMaxGrid = 256;
 inline constexpr int kDefaultGrid = 64;

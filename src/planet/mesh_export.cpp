@@ -1,6 +1,7 @@
 // PLY / NPY writers. Values are serialised byte by byte in little-endian order whatever the host is.
 #include "planet/mesh_export.h"
 
+#include "io/atomic_write.h"
 #include "planet/planet_density.h"
 
 #include <bit>
@@ -23,31 +24,10 @@ bool fail(std::string* error, const std::string& message) {
   return false;
 }
 
-// Writes bytes to path.tmp, then renames over path; removes the temporary on any failure.
+// Unique temporary + fsync + rename (io/atomic_write.h); staged while the app's OutputBatch is alive.
 bool writeAtomically(const std::filesystem::path& path, const std::string& bytes, std::string* error) {
   if (path.empty()) return fail(error, "empty output path");
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return fail(error, "cannot open '" + tmp.string() + "' for writing");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.flush();
-    if (!f) {
-      f.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      return fail(error, "write failed for '" + tmp.string() + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return fail(error, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
-  }
-  return true;
+  return io::writeFileAtomic(path, bytes, error);
 }
 
 } // namespace

@@ -129,7 +129,11 @@ TEST(Options, ArgcArgvAndLastValueWins) {
 
 TEST(Options, SizeParsing) {
   EXPECT_EQ(*parseOk({"--size", "1x1"}).size, (Size{1, 1}));
-  EXPECT_EQ(*parseOk({"--size", "16384x16384"}).size, (Size{16384, 16384}));
+  EXPECT_EQ(*parseOk({"--size", "16384x2025"}).size, (Size{16384, 2025}));
+  EXPECT_EQ(*parseOk({"--size", "7680x4320"}).size, (Size{7680, 4320}));
+  // 16384x16384 used to end in GL_OUT_OF_MEMORY and an uncaught bad_alloc.
+  EXPECT_EQ(parseError({"--size", "16384x16384"}),
+            "--size: '16384x16384' is 268435456 pixels, more than the limit of 33177600 (7680x4320)");
   for (const char* bad : {"0x10", "10x0", "16385x10", "10x16385", "-5x10", "640", "640x", "x360", "640x360x2",
                           "640X360", "6a0x360", "640 x360", "", "99999999999x1"}) {
     std::string e = parseError({"--size", bad});

@@ -1,5 +1,6 @@
 // Bounded regular-file reads and message quoting: directories, FIFOs and devices are refused without
 // blocking, limits are enforced before reading, hostile text is escaped and cut.
+#include "io/atomic_write.h"
 #include "io/message_text.h"
 #include "io/safe_read.h"
 
@@ -72,4 +73,38 @@ TEST(MessageText, QuotedEscapesAndCuts) {
   const std::string q = quoteToken(huge);
   EXPECT_EQ(q, "'" + std::string(kMaxQuotedBytes, 'A') + "'... (1048576 bytes)");
   EXPECT_EQ(printable("dir/\x01x"), "dir/\\x01x");
+}
+
+// Staged outputs: nothing reaches the target names until commit(); an abandoned batch (one output
+// failed) leaves neither the outputs nor temporaries behind.
+TEST(OutputBatch, AllOrNothing) {
+  const fs::path d = terranaut::testing::outputDir() / "output_batch";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::string error;
+  {
+    OutputBatch batch;
+    ASSERT_TRUE(writeFileAtomic(d / "a.txt", "A", &error)) << error;
+    ASSERT_TRUE(writeFileAtomic(d / "b.txt", "B", &error)) << error;
+    EXPECT_FALSE(fs::exists(d / "a.txt"));
+    EXPECT_FALSE(writeFileAtomic(d / "missing" / "c.txt", "C", &error));
+    EXPECT_EQ(error.rfind("cannot write " + (d / "missing" / "c.txt").string() + ": cannot create a temporary file: No such file or directory", 0), 0u) << error;
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "outputs or temporaries left behind";
+  {
+    OutputBatch batch;
+    ASSERT_TRUE(writeFileAtomic(d / "a.txt", "A", &error));
+    ASSERT_TRUE(writeFileAtomic(d / "b.txt", "B", &error));
+    ASSERT_TRUE(batch.commit(&error)) << error;
+  }
+  EXPECT_TRUE(fs::exists(d / "a.txt"));
+  EXPECT_TRUE(fs::exists(d / "b.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 2);
+}
+
+TEST(OutputBatch, WriteErrorsAreReportedWithErrno) {
+  // A name that cannot be created gives the path, the step and the errno text.
+  std::string error;
+  EXPECT_FALSE(writeFileAtomic("/proc/no_such_dir/x", "x", &error));
+  EXPECT_NE(error.find("cannot write /proc/no_such_dir/x: cannot create a temporary file: "), std::string::npos) << error;
 }
