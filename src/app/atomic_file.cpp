@@ -2,6 +2,8 @@
 // atomic_file.h).
 #include "app/atomic_file.h"
 
+#include "io/atomic_write.h"
+
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -84,9 +86,9 @@ bool writeFileDurable(const std::filesystem::path& path, std::span<const std::by
   return true;
 }
 
+// Text outputs go through io::writeFileAtomic (staged while an io::OutputBatch is alive).
 bool writeFileAtomic(const std::filesystem::path& path, const std::string& contents, std::string* error) {
-  return writeFileDurable(path, std::as_bytes(std::span<const char>(contents.data(), contents.size())),
-                          error);
+  return io::writeFileAtomic(path, contents, error);
 }
 
 } // namespace terranaut::app

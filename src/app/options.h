@@ -18,6 +18,7 @@ enum class SceneKind { Game, Pattern };
 enum class QualityLevel { Low, Medium, High }; // mirrors passes::Quality (src/passes/quality.h)
 
 inline constexpr int kMaxImageSize = 16384;
+inline constexpr std::int64_t kMaxPixels = 7680 * 4320; // width * height (8K UHD)
 inline constexpr int kMinGrid = 32;
 inline constexpr int kMaxGrid = 256;
 inline constexpr int kDefaultGrid = 0; // 0: by machine (planet::defaultGrid: 64 on llvmpipe, 128 on a GPU)
