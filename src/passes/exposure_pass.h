@@ -34,7 +34,6 @@ public:
 private:
   gl::Program histogramProg_, adaptProg_;
   gl::Buffer state_, histogram_;
-  bool stateWritten_ = false; // the previous frame's adapt wrote state_ with an image-less shader store
 };
 
 } // namespace terranaut::passes

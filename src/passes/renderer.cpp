@@ -151,12 +151,10 @@ void Renderer::render(const FrameInputs& in) {
 
   const rg::TextureHandle out = graph->importTexture("output", output_.desc(), output_.id());
   composite_.addToGraph(*graph, in.view, out, options_.skyColor, options_.litViewExposure);
+  graph->present(bb.get<OutputData>().output); // the app samples, blits or reads it next
 
   graph->compile();
   graph->execute();
-  // The app samples, blits or reads the output next, and tests read the exposure SSBO.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   lastGraph_ = std::move(graph);
 }
 

@@ -32,10 +32,9 @@ void Taa::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 s
       "TAA",
       [&](rg::PassBuilder& b, Data& data) {
         data.current = b.read(hdrIn.hdr, rg::Usage::Sampled);
-        // Last frame's image stores into it may not be visible to texture fetches yet.
-        data.history = b.read(graph.importTexture("taa.historyIn", desc, history_[readIndex].id(),
-                                                  rg::ImportOptions{true}),
-                              rg::Usage::Sampled);
+        // Last frame's image stores into it: the graph carried them and barriers the fetch.
+        data.history =
+            b.read(graph.importTexture("taa.historyIn", desc, history_[readIndex].id()), rg::Usage::Sampled);
         data.motion = b.read(g.motion, rg::Usage::Sampled);
         data.depth = b.read(g.depth, rg::Usage::Sampled);
         data.out = b.write(graph.importTexture("taa.historyOut", desc, history_[write_].id()),

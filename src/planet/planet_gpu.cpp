@@ -3,9 +3,10 @@
 #include "planet/planet_gpu.h"
 
 #include "gl/debug_output.h"
+#include "gl/readback.h"
+#include "passes/render_data.h"
 #include "planet/mc_tables.h"
 #include "planet/planet_density.h"
-#include "passes/render_data.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -16,8 +17,6 @@
 namespace terranaut::planet {
 
 namespace {
-
-constexpr GLbitfield kReadbackBarriers = GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT;
 
 gl::Buffer makeBuffer(std::size_t bytes, const void* data, const char* label, GLbitfield flags = GL_DYNAMIC_STORAGE_BIT) {
   return gl::Buffer(gl::BufferDesc{bytes, flags, data, label});
@@ -128,19 +127,33 @@ void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
   rg::BufferHandle indirect = entry && entry->indirect.valid()
                                   ? entry->indirect
                                   : graph.importBuffer("Planet.indirect", {indirect_.size()}, indirect_.id());
-  rg::BufferHandle counter = graph.importBuffer("Planet.counter", {counter_.size()}, counter_.id());
+  addMarchPasses(graph, vertices, indirect);
+  if (entry) {
+    entry->vertices = vertices;
+    entry->indirect = indirect;
+  }
+}
 
+// March, indirect command and the count copy for the HUD. The counter is reset by a buffer update
+// and then bumped by atomics in the same pass; the graph orders both after last frame's accesses.
+void PlanetGpu::addMarchPasses(render_graph::RenderGraph& graph, render_graph::BufferHandle& vertices,
+                               render_graph::BufferHandle& indirect) {
+  namespace rg = render_graph;
+  rg::BufferHandle counter = graph.importBuffer("Planet.counter", {counter_.size()}, counter_.id());
+  rg::BufferHandle readback = graph.importBuffer("Planet.countReadback", {readback_.size()}, readback_.id());
   struct MarchData {
     rg::BufferHandle counter, vertices;
   };
   const MarchData& m = graph.addPass<MarchData>(
       "PlanetMC.march",
       [&](rg::PassBuilder& b, MarchData& d) {
-        d.counter = b.write(counter, rg::Usage::SsboWrite);
+        d.counter = b.write(b.write(counter, rg::Usage::TransferWrite), rg::Usage::SsboWrite);
         d.vertices = b.write(vertices, rg::Usage::SsboWrite);
         b.sideEffect();
       },
-      [this](const MarchData&, rg::PassResources&) { recordMarch(); });
+      [this](const MarchData& d, rg::PassResources& res) {
+        recordMarch(res.buffer(d.counter), res.buffer(d.vertices));
+      });
 
   struct IndirectData {
     rg::BufferHandle counter, indirect;
@@ -152,41 +165,47 @@ void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
         d.indirect = b.write(indirect, rg::Usage::SsboWrite);
         b.sideEffect();
       },
-      [this](const IndirectData&, rg::PassResources&) { recordWriteIndirect(); });
+      [this](const IndirectData& d, rg::PassResources& res) {
+        writeIndirect_.use();
+        const ParamsBinding bound(params_.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, res.buffer(d.counter));
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kIndirectBinding, res.buffer(d.indirect));
+        glDispatchCompute(1, 1, 1);
+      });
 
-  if (entry) {
-    entry->vertices = m.vertices;
-    entry->indirect = w.indirect;
-  }
+  struct CopyData {
+    rg::BufferHandle indirect, readback;
+  };
+  graph.addPass<CopyData>(
+      "PlanetMC.countCopy",
+      [&](rg::PassBuilder& b, CopyData& d) {
+        d.indirect = b.read(w.indirect, rg::Usage::TransferRead);
+        d.readback = b.write(readback, rg::Usage::TransferWrite);
+        b.sideEffect();
+      },
+      [this](const CopyData& d, rg::PassResources& res) {
+        // The count goes to a small buffer the host reads once the fence says the copy is done.
+        glCopyNamedBufferSubData(res.buffer(d.indirect), res.buffer(d.readback), 0, 0,
+                                 sizeof(gpu::DrawArraysIndirectCommand));
+        readbackFence_ = gl::Fence::insert();
+        readbackPending_ = true;
+      });
+  vertices = m.vertices;
+  indirect = w.indirect;
 }
 
-void PlanetGpu::recordMarch() {
-  // Last frame's draws read the vertices and write_indirect read the counter: order our stores after them.
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+void PlanetGpu::recordMarch(GLuint counter, GLuint vertices) {
   const std::uint32_t zero = 0;
-  glNamedBufferSubData(counter_.id(), 0, sizeof(zero), &zero);
+  glNamedBufferSubData(counter, 0, sizeof(zero), &zero);
   march_.use();
   const ParamsBinding bound(params_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDensityBinding, density_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kEdgeTableBinding, edgeTable_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kTriTableBinding, triTable_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counter_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kVertexBinding, vertices);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counter);
   const GLuint groups = gpu::marchGroups(n_);
   glDispatchCompute(groups, groups, groups);
-}
-
-void PlanetGpu::recordWriteIndirect() {
-  writeIndirect_.use();
-  const ParamsBinding bound(params_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCounterBinding, counter_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kIndirectBinding, indirect_.id());
-  glDispatchCompute(1, 1, 1);
-  // The count goes to a small buffer the host reads once the fence says the copy is done.
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  glCopyNamedBufferSubData(indirect_.id(), readback_.id(), 0, 0, sizeof(gpu::DrawArraysIndirectCommand));
-  readbackFence_ = gl::Fence::insert();
-  readbackPending_ = true;
 }
 
 void PlanetGpu::pollReadback() const {
@@ -231,7 +250,7 @@ void PlanetGpu::drawShadow(const glm::mat4& lightViewProj, int /*cascade: the pa
 }
 
 gpu::DrawArraysIndirectCommand PlanetGpu::readIndirect() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier();
   gpu::DrawArraysIndirectCommand cmd{};
   indirect_.read(&cmd, sizeof(cmd));
   return cmd;
@@ -245,21 +264,24 @@ std::vector<MeshVertex> PlanetGpu::readMesh() const {
 }
 
 std::vector<MeshVertex> PlanetGpu::readVertexBuffer() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier();
   return vertices_.readAll<MeshVertex>();
 }
 
 std::vector<float> PlanetGpu::readDensityMirror() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier();
   return density_.readAll<float>();
 }
 
 void PlanetGpu::dispatchMarchNow() {
   gl::ScopedDebugGroup group("PlanetMC.dispatchNow");
-  recordMarch();
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  recordWriteIndirect();
-  glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+  immediate_.run([this](render_graph::RenderGraph& g) {
+    render_graph::BufferHandle vertices =
+        g.importBuffer("Planet.vertices", {vertices_.size()}, vertices_.id());
+    render_graph::BufferHandle indirect =
+        g.importBuffer("Planet.indirect", {indirect_.size()}, indirect_.id());
+    addMarchPasses(g, vertices, indirect);
+  });
   marchScheduled_ = false;
   ++marchCount_;
 }

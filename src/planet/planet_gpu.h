@@ -5,10 +5,11 @@
 #include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
-#include "planet/cpu_marcher.h"
-#include "planet/mc_gpu_layout.h"
 #include "passes/frame_inputs.h"
 #include "passes/renderer.h"
+#include "planet/cpu_marcher.h"
+#include "planet/mc_gpu_layout.h"
+#include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
 
 #include <cstddef>
@@ -41,7 +42,8 @@ public:
   // contiguous run of full rows y0..y1-1 (one glNamedBufferSubData per slab, or one for the whole
   // z-range when the box spans every row). Throws std::invalid_argument when density.size() != n.
   void sync(PlanetDensity& density);
-  // Adds "PlanetMC.march" + "PlanetMC.writeIndirect" when a march is scheduled; nothing otherwise.
+  // Adds "PlanetMC.march", "PlanetMC.writeIndirect" and "PlanetMC.countCopy" when a march is
+  // scheduled; nothing otherwise.
   // Uses this drawer's entry in the blackboard's GeometryBufferHandles when the renderer imported the
   // buffers (and stores the written versions back so the draws order after the march); imports them
   // itself otherwise. Both passes are side effects so a graph without draws still marches.
@@ -76,8 +78,10 @@ public:
 
 private:
   void uploadDirty(const PlanetDensity& density, bool everything);
-  void recordMarch();       // counter reset + cs_march
-  void recordWriteIndirect(); // cs_write_indirect + count readback copy + fence
+  // The three graph passes; vertices/indirect come in as handles and leave as their written versions.
+  void addMarchPasses(render_graph::RenderGraph& graph, render_graph::BufferHandle& vertices,
+                      render_graph::BufferHandle& indirect);
+  void recordMarch(GLuint counter, GLuint vertices); // counter reset + cs_march
   void pollReadback() const;
   void drawIndirect() const;
 
@@ -94,6 +98,7 @@ private:
   mutable gl::Fence readbackFence_;
   mutable bool readbackPending_ = false;
   mutable std::uint64_t triangles_ = 0;
+  render_graph::ImmediateGraph immediate_; // dispatchMarchNow
 };
 
 // GPU time of one march (cs_march + cs_write_indirect) in milliseconds, averaged over `iterations`

@@ -121,7 +121,8 @@ TEST(PlanetGpuFrame, GraphOrdersDrawsAfterTheMarchWithBarriers) {
       },
       [](const Empty&, rg::PassResources&) {});
   graph.compile();
-  EXPECT_EQ(graph.executionOrder(), (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect", "Draw"}));
+  EXPECT_EQ(graph.executionOrder(), (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect",
+                                                              "PlanetMC.countCopy", "Draw"}));
   EXPECT_TRUE(graph.barriersBefore("PlanetMC.writeIndirect") & GL_SHADER_STORAGE_BARRIER_BIT);
   const GLbitfield draw = graph.barriersBefore("Draw");
   EXPECT_TRUE(draw & GL_COMMAND_BARRIER_BIT) << rg::barrierBitsToString(draw);
@@ -271,10 +272,11 @@ TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
   gpu.sync(d);
   renderer.render(in);
   const std::vector<std::string> order = renderer.lastExecutionOrder();
-  ASSERT_GE(order.size(), 3u);
+  ASSERT_GE(order.size(), 4u);
   EXPECT_EQ(order[0], "PlanetMC.march");
   EXPECT_EQ(order[1], "PlanetMC.writeIndirect");
-  EXPECT_EQ(order[2], "Shadow.cascade0");
+  EXPECT_EQ(order[2], "PlanetMC.countCopy");
+  EXPECT_EQ(order[3], "Shadow.cascade0");
   const std::vector<std::uint8_t> img = gl::readTextureRgba8TopFirst(renderer.outputTexture(), 96, 64);
   const int centre = (32 * 96 + 48) * 4;
   EXPECT_GT(img[centre] + img[centre + 1] + img[centre + 2], 0) << "terrain albedo at the centre";
