@@ -22,15 +22,8 @@ void AutoExposurePass::reset(float exposure) {
   state_.upload(&s, sizeof(s));
 }
 
-void AutoExposurePass::addToGraph(rg::RenderGraph& graph, const ExposureSettings& settings) {
-  rg::Blackboard& bb = graph.blackboard();
-  HdrData hdr = bb.get<HdrData>();
-  ExposureData e = addToGraph(graph, hdr.hdr, settings);
-  bb.add<ExposureData>(e);
-}
-
-ExposureData AutoExposurePass::addToGraph(rg::RenderGraph& graph, rg::TextureHandle hdr,
-                                          const ExposureSettings& settings) {
+ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
+                                   const ExposureSettings& settings) {
   // Last frame's histogram and adapt dispatches stored into these with SSBO writes; the graph carried
   // those hazards and derives this frame's barriers from them.
   rg::BufferHandle state = graph.importBuffer("exposure.state", {sizeof(ExposureState)}, state_.id());

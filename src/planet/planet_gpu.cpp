@@ -134,6 +134,14 @@ void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
   }
 }
 
+void PlanetGpu::addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
+  if (!marchScheduled_)
+    return;
+  marchScheduled_ = false;
+  ++marchCount_;
+  addMarchPasses(graph, handles.vertices, handles.indirect);
+}
+
 // March, indirect command and the count copy for the HUD. The counter is reset by a buffer update
 // and then bumped by atomics in the same pass; the graph orders both after last frame's accesses.
 void PlanetGpu::addMarchPasses(render_graph::RenderGraph& graph, render_graph::BufferHandle& vertices,

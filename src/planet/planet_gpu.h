@@ -52,7 +52,9 @@ public:
   std::uint64_t marchCount() const { return marchCount_; }
   const UploadStats& lastUpload() const { return lastUpload_; }
 
-  passes::GeometryBuffers buffers() const;
+  passes::GeometryBuffers buffers() const override;
+  // The march passes as the drawer's GPU update (the renderer imported the buffers).
+  void addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) override;
 
   // passes::GeometryDrawer
   const char* name() const override { return "Planet"; }

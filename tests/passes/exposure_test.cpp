@@ -71,7 +71,7 @@ TEST(AutoExposureGpu, HistogramEqualsCpuReferenceBinForBin) {
   {
     render_graph::RenderGraph graph(runtime);
     const auto h = graph.importTexture("hdr", hdr.desc(), hdr.id());
-    pass.addToGraph(graph, h, settings);
+    pass.add(graph, h, settings);
     graph.execute();
   }
   const std::vector<std::uint32_t> gpu = pass.readHistogram();

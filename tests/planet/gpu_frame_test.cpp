@@ -49,7 +49,8 @@ TEST(PlanetGpuFrame, CleanFramesDoNotMarch) {
   EXPECT_EQ(gpu.marchCount(), 0u);
   const std::vector<std::string> first = env.frame(gpu, d);
   EXPECT_EQ(gpu.marchCount(), 1u);
-  EXPECT_EQ(first, (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect"}));
+  EXPECT_EQ(first,
+            (std::vector<std::string>{"PlanetMC.march", "PlanetMC.writeIndirect", "PlanetMC.countCopy"}));
   for (int i = 0; i < 5; ++i) EXPECT_TRUE(env.frame(gpu, d).empty()) << "clean frame " << i << " marched";
   EXPECT_EQ(gpu.marchCount(), 1u);
   EXPECT_EQ(gpu.lastUpload().bytes, 0u);
@@ -253,7 +254,7 @@ TEST(PlanetGpuFrame, DrawsTheGBufferAndShadowDepth) {
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
+TEST(PlanetGpuFrame, RendererMarchesAsTheDrawersGpuUpdateAndDraws) {
   REQUIRE_GL();
   PlanetDensity d(48);
   d.generate(kDefaultSeed);
@@ -262,8 +263,7 @@ TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
   opts.shadowResolution = 256;
   opts.timing = rg::TimingMode::Off;
   passes::Renderer renderer(testing::shaderLoader(), {96, 64}, opts);
-  renderer.addGeometry(&gpu, [&gpu] { return gpu.buffers(); });
-  renderer.addHook(passes::HookStage::PreGeometry, [&gpu](rg::RenderGraph& g, const passes::FrameInputs&) { gpu.addMarchPass(g); });
+  renderer.addGeometry(&gpu);
   passes::FrameInputs in;
   in.camera.position = glm::vec3(0.0f, 0.0f, 48.0f);
   in.camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
