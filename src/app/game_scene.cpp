@@ -11,45 +11,58 @@
 #include "astronaut/gpu/astronaut_renderer.h"
 #include "game/sun.h"
 #include "planet/mesh_export.h"
+#include "planet/planet_bench_report.h"
 #include "planet/planet_gpu.h"
 
 #include <GLFW/glfw3.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace terranaut::app {
 namespace {
 passes::DebugView toPasses(DebugView v) { return static_cast<passes::DebugView>(static_cast<int>(v)); }
+static_assert(static_cast<int>(QualityLevel::High) == static_cast<int>(passes::Quality::High));
+passes::QualitySettings presetFor(const SceneContext& ctx) {
+  std::optional<passes::Quality> q;
+  if (ctx.options.quality) q = static_cast<passes::Quality>(static_cast<int>(*ctx.options.quality));
+  return passes::qualitySettings(passes::defaultQuality(q, ctx.caps.software));
+}
 static_assert(static_cast<int>(DebugView::Motion) == static_cast<int>(passes::DebugView::Motion));
 } // namespace
 
 GameScene::GameScene(const SceneContext& ctx)
     : options_(ctx.options),
-      sim_(game::SimOptions{ctx.options.grid, ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
+      sim_(game::SimOptions{planet::resolveGrid(ctx.options.grid, ctx.caps.software), ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
       size_(ctx.size), windowed_(ctx.windowed), backend_(ctx.backend), rendererName_(ctx.caps.renderer),
-      shaders_(ctx.shaders), software_(ctx.caps.software) {
+      shaders_(ctx.shaders), software_(ctx.caps.software), quality_(presetFor(ctx)) {
   passes::RendererOptions ro;
   // Shadow texels should roughly match screen texels; llvmpipe pays for every one of them.
   int shadowRes = 512;
   while (shadowRes < 2 * size_.y && shadowRes < 2048) shadowRes *= 2;
-  ro.shadowResolution = software_ ? shadowRes : 2048;
+  ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
+  ro.cascades.count = quality_.shadowCascades;
+  ro.shadowPcfSide = quality_.shadowPcfSide;
   // llvmpipe's timer queries are garbage: time with glFinish there, and only when benchmarking.
   ro.timing = !software_            ? render_graph::TimingMode::GpuQueries
               : ctx.options.bench ? render_graph::TimingMode::FinishCpu
                                   : render_graph::TimingMode::Off;
   ro.jitter = !ctx.options.noTaa; // TAA resolves the sub-pixel jitter
-  ro.features = {.sky = true, .gtao = true, .clouds = true, .taa = true, .bloom = true};
+  ro.features = {.sky = true, .gtao = quality_.gtao, .clouds = true, .taa = true, .bloom = true};
   ro.planetRadius = planet::kPlanetRadius;
   ro.atmosphereHeight = 12.0f;
   ro.skyBakeExposure = 0.7f;
-  ro.gtao = passes::GtaoSettings::forQuality(software_ ? 1 : 2);
+  ro.gtao = quality_.gtaoSettings; // off (quality_.gtao): the renderer feeds the lighting a white AO
   ro.clouds.coverage = 0.38f;
-  if (software_)
-    ro.clouds.quality.maxSteps = 8; // llvmpipe: the surface view crosses the shell steeply anyway
+  ro.clouds.quality = quality_.clouds;
+  ro.bloom = quality_.bloom;
+  ro.atmosphereQuality = quality_.atmosphere;
+  ro.skyQuality = quality_.sky;
   ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
     if (ctx.progress) ctx.progress(p, label);
@@ -155,7 +168,11 @@ void GameScene::drawHud(double frameMs) {
   d.latitudeDeg = ll.x;
   d.longitudeDeg = ll.y;
   d.triangleCount = renderer_->triangleCount();
+  d.grid = sim_.density().size();
+  d.warning = planet_->poolError();
   d.renderer = backend_ + " | " + rendererName_;
+  d.quality = std::string(passes::qualityName(quality_.quality));
+  d.qualityLines = passes::describeQuality(quality_);
   d.showHelp = showHelp_;
   hud_->render(d, renderer_->outputTexture(), size_);
 }
@@ -171,7 +188,11 @@ void GameScene::dumpState(nlohmann::json& j) const {
   game::writeDumpState(sim_, j);
   j["march_count"] = planet_->marchCount();
   j["triangle_count"] = renderer_->triangleCount();
+  j["quality"] = passes::qualityName(quality_.quality);
+  j["sky_view_lut_builds"] = renderer_->atmosphere()->skyViewBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
+  j["terrain_mesh_bytes"] = planet_->meshBytes();
+  if (!planet_->poolError().empty()) j["terrain_pool_error"] = planet_->poolError();
   const glm::vec3 o = sim_.density().origin();
   j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()}};
   j["animation"] = {{"state", astronaut::gaitStateName(animation_->state())},
@@ -192,16 +213,8 @@ bool GameScene::writeExports(std::string& error) {
 
 std::string GameScene::benchReport(long frames) {
   std::string out;
-  // GPU march time per grid size (timer query on GPUs, glFinish + CPU clock on llvmpipe).
-  for (int n : {64, 128, 256}) {
-    planet::PlanetDensity d(n);
-    d.generate(options_.seed);
-    planet::PlanetGpu gpu(shaders_, n);
-    gpu.sync(d);
-    const double ms = planet::measureMarchMs(gpu, n >= 256 ? 3 : 10, software_);
-    out += nlohmann::json{{"item", "planet_march"}, {"grid", n}, {"gpu_ms", ms},
-                          {"timing", software_ ? "finish-cpu" : "gpu-timer-query"}}.dump() + "\n";
-  }
+  // Planet march, edit-to-remesh and mesh memory per grid size (timer query on GPUs, glFinish on llvmpipe).
+  out += planet::planetBenchLines(shaders_, options_.seed, software_);
   BenchInfo info{backend_, rendererName_, software_ ? "finish-cpu" : "gpu-queries", size_.x, size_.y, frames,
                  renderer_->triangleCount(), planet_->marchCount()};
   out += app::benchReport(renderer_->stats(), info).dump() + "\n";

@@ -14,7 +14,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   for (GeometryBufferHandles::Entry& e : f.geometry.entries)
     e.drawer->addGpuUpdate(g, e); // march, skinning
 
-  f.shadow = shadow_.add(g, cascades_, f.geometry);
+  f.shadow = shadow_.add(g, cascades_, f.geometry, options_.cascades.count);
   f.gbuffer = gbuffer_.add(g, size_, f.geometry, viewUbo_.id());
   f.ao = gtao_ ? gtao_->add(g, f.gbuffer, in)
                : AoData{g.importTexture("ao.white", whiteAo_.desc(), whiteAo_.id())};
@@ -48,10 +48,17 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   return f;
 }
 
-// The IBL maps, re-baked when the sun moved past the gate (and on the first frame).
+// The IBL maps: the first frame bakes them whole; later gate firings re-bake one step per frame into
+// the back set (DynamicSky::requestBake), so walking never costs a whole-bake frame.
 IblData Renderer::skyIbl(rg::RenderGraph& g, const FrameInputs& in) {
-  const DynamicSky::Handles h =
-      in.sunMovedPastGate ? sky_->addBakePass(g, in.towardSun, in.bakePosition) : sky_->import(g);
+  atmosphere_->setSkyViewInputs(in.camera.position, in.towardSun);
+  DynamicSky::Handles h;
+  if (sky_->bakeCount() == 0) {
+    h = sky_->addBakePass(g, in.towardSun, in.bakePosition);
+  } else {
+    if (in.sunMovedPastGate) sky_->requestBake(in.towardSun, in.bakePosition);
+    h = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
+  }
   return IblData{h.irradiance, h.prefiltered, h.brdfLut, sky_->prefilteredMips()};
 }
 

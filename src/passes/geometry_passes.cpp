@@ -1,6 +1,8 @@
 // G-buffer and shadow passes: fixed-function state set here, drawing delegated to GeometryDrawers.
 #include "passes/geometry_passes.h"
 
+#include <algorithm>
+
 #include <string>
 
 namespace terranaut::passes {
@@ -82,7 +84,7 @@ ShadowPass::ShadowPass(int resolution, bool polygonOffsetClamp)
 }
 
 ShadowData ShadowPass::add(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                           const GeometryBufferHandles& geometry) {
+                           const GeometryBufferHandles& geometry, int count) {
   struct Data {
     rg::TextureHandle map;
   };
@@ -92,7 +94,7 @@ ShadowData ShadowPass::add(rg::RenderGraph& graph, const std::array<Cascade, kCa
                                               resolution_, kCascadeCount, 1});
   static const char* kNames[kCascadeCount] = {"Shadow.cascade0", "Shadow.cascade1", "Shadow.cascade2",
                                               "Shadow.cascade3"};
-  for (int c = 0; c < kCascadeCount; ++c) {
+  for (int c = 0; c < std::clamp(count, 1, kCascadeCount); ++c) {
     const glm::mat4 lightViewProj = cascades[static_cast<std::size_t>(c)].viewProj;
     const Data& d = graph.addPass<Data>(
         kNames[c],

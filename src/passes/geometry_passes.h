@@ -27,9 +27,10 @@ class ShadowPass {
 public:
   ShadowPass(int resolution, bool polygonOffsetClamp);
   int resolution() const { return resolution_; }
-  // One sub-pass per cascade layer (clear + draw).
+  // One sub-pass per cascade layer (clear + draw). Only the first `count` cascades are drawn
+  // (quality presets); the map keeps kCascadeCount layers.
   ShadowData add(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                 const GeometryBufferHandles& geometry);
+                 const GeometryBufferHandles& geometry, int count = kCascadeCount);
 
 private:
   int resolution_;

@@ -41,7 +41,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       viewUbo_(gl::BufferDesc{sizeof(ViewUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.viewUbo"}),
       shadowUbo_(gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
       output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"), whiteAo_(makeWhite("renderer.whiteAo")),
-      shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader), exposure_(loader),
+      shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader, options.shadowPcfSide), exposure_(loader),
       gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
   auto progress = [&](float p, const char* label) {
@@ -51,9 +51,9 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
   const FrameFeatures& f = options.features;
   if (f.sky) {
     progress(0.55f, "Computing the atmosphere");
-    atmosphere_ = std::make_unique<Atmosphere>(loader);
+    atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality);
     atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight);
-    sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure);
+    sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure, options.skyQuality);
   }
   if (f.clouds) {
     progress(0.7f, "Growing clouds");
@@ -132,7 +132,8 @@ void Renderer::updateUniforms(const FrameInputs& in) {
 
   CascadeCamera cc{cam.position, cam.forward, cam.up, cam.fovY, aspect, cam.nearPlane};
   cascades_ = computeCascades(cc, in.towardSun, options_.cascades);
-  const ShadowUniforms su = packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution, options_.shadows);
+  const ShadowUniforms su =
+      packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution, options_.shadows, options_.cascades.count);
   shadowUbo_.upload(&su, sizeof(su));
 }
 

@@ -6,10 +6,12 @@
 #include "gl/buffer.h"
 #include "gl/shader_loader.h"
 #include "gl/texture.h"
+#include "passes/atmosphere.h"
 #include "passes/bloom.h"
 #include "passes/cascades.h"
 #include "passes/clouds.h"
 #include "passes/composite_pass.h"
+#include "passes/dynamic_sky.h"
 #include "passes/exposure_pass.h"
 #include "passes/geometry_passes.h"
 #include "passes/gizmo_pass.h"
@@ -47,11 +49,14 @@ struct RendererOptions {
   MeteringParams metering;
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
   bool jitter = false; // TAA sub-pixel jitter in the projection (only with features.taa)
+  int shadowPcfSide = 4; // PCF kernel side (quality presets: 2 on low)
   FrameFeatures features;
   // Per-feature settings, used when the feature is on.
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
   float atmosphereHeight = 12.0f;
   float skyBakeExposure = 0.7f; // DynamicSky panorama exposure
+  AtmosphereQuality atmosphereQuality;
+  DynamicSkyQuality skyQuality;
   GtaoSettings gtao;
   CloudSettings clouds;
   TaaSettings taa;
