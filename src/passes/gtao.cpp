@@ -20,8 +20,9 @@ Gtao::Gtao(const gl::ShaderLoader& loader, GtaoSettings settings)
       denoise_(gl::Program::compute(loader, "gtao/denoise.comp.glsl")),
       upsample_(gl::Program::compute(loader, "gtao/upsample.comp.glsl")) {}
 
-AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs& in) {
-  const glm::ivec2 size{graph.desc(g.depth).width, graph.desc(g.depth).height};
+void Gtao::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size) {
+  rg::Blackboard& bb = graph.blackboard();
+  const GBufferData& g = bb.get<GBufferData>();
   const glm::ivec2 half = (size + 1) / 2;
   const GtaoSettings s = settings_;
   const rg::TextureDesc halfDesc{GL_TEXTURE_2D, GL_RG16F, half.x, half.y, 1, 1};
@@ -94,7 +95,7 @@ AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs
         const auto& desc = res.desc(d.ao);
         upsample_.dispatchCovering(desc.width, desc.height);
       });
-  return AoData{up.ao};
+  bb.add<AoData>(AoData{up.ao});
 }
 
 } // namespace terranaut::passes

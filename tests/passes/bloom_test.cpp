@@ -28,7 +28,8 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
   rg::GraphRuntime runtime(backend, rg::RuntimeOptions{rg::TimingMode::Off});
   passes::Bloom bloom(shaderLoader(), settings);
   rg::RenderGraph graph(runtime);
-  const rg::TextureHandle bloomed = bloom.add(graph, graph.importTexture("hdr", hdr.desc(), hdr.id()));
+  graph.blackboard().add<passes::HdrData>(passes::HdrData{graph.importTexture("hdr", hdr.desc(), hdr.id())});
+  bloom.addToGraph(graph, passes::FrameInputs{}, {kN, kN});
   std::vector<float> out(in.size(), -1.0f);
   struct Data {
     rg::TextureHandle t;
@@ -36,10 +37,11 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
   graph.addPass<Data>(
       "readback",
       [&](rg::PassBuilder& b, Data& d) {
-        d.t = b.read(bloomed, rg::Usage::HostRead);
+        d.t = b.read(graph.blackboard().get<passes::HdrData>().hdr, rg::Usage::Sampled);
         b.sideEffect();
       },
       [dst = out.data(), bytes = out.size() * sizeof(float)](const Data& d, rg::PassResources& res) {
+        glMemoryBarrier(GL_ALL_BARRIER_BITS);
         glGetTextureImage(res.texture(d.t), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), dst);
       });
   graph.execute();
@@ -130,9 +132,13 @@ TEST(Bloom, TaaThenBloomRunBeforeTheComposite) {
   REQUIRE_GL();
   passes::RendererOptions o = LightingScene::makeOptions();
   o.jitter = true;
-  o.features.taa = true;
-  o.features.bloom = true;
   LightingScene s(kSceneSize, o);
+  passes::Taa taa(shaderLoader());
+  passes::Bloom bloom(shaderLoader());
+  s.renderer.addHook(passes::HookStage::PostProcess, [&](rg::RenderGraph& g, const passes::FrameInputs& in) {
+    taa.addToGraph(g, in, s.renderer.size());
+    bloom.addToGraph(g, in, s.renderer.size());
+  });
   s.render();
   s.render();
   const std::vector<std::string> order = s.renderer.lastExecutionOrder();

@@ -124,22 +124,36 @@ void AstronautRenderer::skinNow() {
   skin_.dispatchCovering(static_cast<int>(vertexCount_));
 }
 
-passes::GeometryBuffers AstronautRenderer::buffers() const {
+passes::GeometryBuffers AstronautRenderer::geometryBuffers() const {
   passes::GeometryBuffers b;
   b.vertices = current().id();
   b.vertexBytes = current().size();
   return b;
 }
 
-void AstronautRenderer::addGpuUpdate(rg::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
+void AstronautRenderer::attach(passes::Renderer& renderer) {
+  renderer.addGeometry(this, [this] { return geometryBuffers(); });
+  renderer.addHook(passes::HookStage::PreGeometry,
+                   [this](rg::RenderGraph& graph, const passes::FrameInputs&) { addSkinningPass(graph); });
+}
+
+void AstronautRenderer::addSkinningPass(rg::RenderGraph& graph) {
   struct Data {
     rg::BufferHandle skinned;
   };
+  auto* handles = graph.blackboard().tryGet<passes::GeometryBufferHandles>();
+  passes::GeometryBufferHandles::Entry* entry = handles ? handles->find(this) : nullptr;
+  const rg::BufferHandle in = entry && entry->vertices.valid()
+                                  ? entry->vertices
+                                  : graph.importBuffer(name_ + ".vertices", {current().size()}, current().id());
   const Data& d = graph.addPass<Data>(
       name_ + ".skin",
-      [&](rg::PassBuilder& b, Data& data) { data.skinned = b.write(handles.vertices, rg::Usage::SsboWrite); },
+      [&](rg::PassBuilder& b, Data& data) {
+        data.skinned = b.write(in, rg::Usage::SsboWrite);
+        if (!entry) b.sideEffect(); // nobody in this graph reads it (a test, or the game's own draw)
+      },
       [this](const Data&, rg::PassResources&) { skinNow(); });
-  handles.vertices = d.skinned;
+  if (entry) entry->vertices = d.skinned;
 }
 
 void AstronautRenderer::bindDrawInputs() const {

@@ -35,11 +35,14 @@ public:
   // matrix followed by that skin's skinMatrices()).
   void setPalette(std::span<const glm::mat4> palette, const glm::mat4& modelMatrix);
 
-  // The "Astronaut.skin" compute pass, the drawer's GPU update: writes this frame's skinned buffer.
-  void addGpuUpdate(rg::RenderGraph& graph, passes::DrawerBufferHandles& handles) override;
+  // Registers the drawer, its skinned buffer and the PreGeometry skinning hook with `renderer`.
+  void attach(passes::Renderer& renderer);
+  // The "Astronaut.skin" compute pass: writes this frame's skinned buffer and renames its handle in
+  // GeometryBufferHandles (imports the buffer itself when the drawer was not registered).
+  void addSkinningPass(rg::RenderGraph& graph);
   // Records the dispatch now, outside any graph (tests); the caller issues the barrier it needs.
   void skinNow();
-  passes::GeometryBuffers buffers() const override;
+  passes::GeometryBuffers geometryBuffers() const;
 
   const char* name() const override { return name_.c_str(); }
   void drawGBuffer(GLuint viewUbo) override;
