@@ -33,7 +33,6 @@ class Bloom;
 namespace terranaut::app {
 
 class Hud;
-class SaveSlots;
 
 class GameScene final : public Scene {
 public:
@@ -56,7 +55,6 @@ private:
   passes::FrameInputs frameInputs() const;
   void addSkyHooks();
   void loadAstronaut(const gl::ShaderLoader& shaders);
-  void startSaves(bool windowed);
 
   const Options& options_;
   game::Simulation sim_;
@@ -70,7 +68,6 @@ private:
   std::unique_ptr<passes::Bloom> bloom_;
   std::uint64_t regenerationsSeen_ = 0;
   std::unique_ptr<Hud> hud_;
-  std::unique_ptr<SaveSlots> saves_;
   std::unique_ptr<astronaut::Model> model_;
   std::unique_ptr<astronaut::AnimationStateMachine> animation_;
   std::unique_ptr<astronaut::gpu::AstronautRenderer> astronautGpu_;
