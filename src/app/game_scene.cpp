@@ -10,13 +10,6 @@
 #include "astronaut/gltf_model.h"
 #include "astronaut/gpu/astronaut_renderer.h"
 #include "game/sun.h"
-#include "passes/atmosphere.h"
-#include "passes/bloom.h"
-#include "passes/clouds.h"
-#include "passes/gtao.h"
-#include "passes/taa.h"
-#include "passes/dynamic_sky.h"
-#include "passes/render_data.h"
 #include "planet/mesh_export.h"
 #include "planet/planet_bench_report.h"
 #include "planet/planet_gpu.h"
@@ -60,48 +53,34 @@ GameScene::GameScene(const SceneContext& ctx)
               : ctx.options.bench ? render_graph::TimingMode::FinishCpu
                                   : render_graph::TimingMode::Off;
   ro.jitter = !ctx.options.noTaa; // TAA resolves the sub-pixel jitter
+  ro.features = {.sky = true, .gtao = quality_.gtao, .clouds = true, .taa = true, .bloom = true};
+  ro.planetRadius = planet::kPlanetRadius;
+  ro.atmosphereHeight = 12.0f;
+  ro.skyBakeExposure = 0.7f;
+  ro.gtao = quality_.gtaoSettings; // off (quality_.gtao): the renderer feeds the lighting a white AO
+  ro.clouds.coverage = 0.38f;
+  ro.clouds.quality = quality_.clouds;
+  ro.bloom = quality_.bloom;
+  ro.atmosphereQuality = quality_.atmosphere;
+  ro.skyQuality = quality_.sky;
+  ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
     if (ctx.progress) ctx.progress(p, label);
   };
-  progress(0.3f, "Building the renderer");
-  renderer_ = std::make_unique<passes::Renderer>(ctx.shaders, size_, ro);
-  if (ctx.options.bench) renderer_->setStatsHistory(4096);
+  progress(0.3f, "Loading the astronaut");
   planet_ = std::make_unique<planet::PlanetGpu>(ctx.shaders, sim_.density().size());
-  renderer_->addGeometry(planet_.get(), [this] { return planet_->buffers(); });
-  renderer_->addHook(passes::HookStage::PreGeometry,
-                     [this](render_graph::RenderGraph& g, const passes::FrameInputs&) { planet_->addMarchPass(g); });
-  progress(0.45f, "Loading the astronaut");
   loadAstronaut(ctx.shaders);
-  progress(0.55f, "Computing the atmosphere");
-  atmosphere_ = std::make_unique<passes::Atmosphere>(ctx.shaders, quality_.atmosphere);
-  atmosphere_->setPlanet(planet::kPlanetRadius, 12.0f);
-  sky_ = std::make_unique<passes::DynamicSky>(ctx.shaders, *atmosphere_, 0.7f, quality_.sky);
-  passes::CloudSettings cs;
-  cs.coverage = 0.38f;
-  cs.quality = quality_.clouds;
-  progress(0.7f, "Growing clouds");
-  clouds_ = std::make_unique<passes::PlanetClouds>(ctx.shaders, cs);
-  addSkyHooks();
-  taa_ = std::make_unique<passes::Taa>(ctx.shaders);
-  bloom_ = std::make_unique<passes::Bloom>(ctx.shaders, quality_.bloom);
-  namespace rg = render_graph;
-  if (quality_.gtao) { // off: the renderer feeds the lighting a white AO
-    gtao_ = std::make_unique<passes::Gtao>(ctx.shaders, quality_.gtaoSettings);
-    renderer_->addHook(passes::HookStage::PostGBuffer, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-      gtao_->addToGraph(g, in, renderer_->size());
-    });
-  }
-  renderer_->addHook(passes::HookStage::PostProcess, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    taa_->addToGraph(g, in, renderer_->size()); // TAA first, then bloom on the resolved image
-    bloom_->addToGraph(g, in, renderer_->size());
-  });
+  progress(0.45f, "Building the renderer");
+  renderer_ = std::make_unique<passes::Renderer>(ctx.shaders, size_, ro);
+  if (ctx.options.bench)
+    renderer_->setStatsHistory(4096);
+  renderer_->addGeometry(planet_.get());
+  renderer_->addGeometry(astronautGpu_.get());
   hud_ = std::make_unique<Hud>(ctx.windowed ? glfwGetCurrentContext() : nullptr);
   progress(0.9f, "Baking the sky"); // the first frame bakes the IBL
 }
 
-GameScene::~GameScene() {
-  renderer_.reset(); // its hooks and drawer list point into the members below
-}
+GameScene::~GameScene() = default;
 
 // The player model: --astronaut FILE or the generated asset; on any load error one line names the
 // file and the problem, and the built-in fallback figure plays instead.
@@ -119,47 +98,6 @@ void GameScene::loadAstronaut(const gl::ShaderLoader& shaders) {
   model_ = std::make_unique<astronaut::Model>(std::move(*m));
   animation_ = std::make_unique<astronaut::AnimationStateMachine>(*model_);
   astronautGpu_ = std::make_unique<astronaut::gpu::AstronautRenderer>(*model_, shaders);
-  astronautGpu_->attach(*renderer_);
-}
-
-// Sky before lighting (the exposure histogram meters the sky too), IBL re-baked through the sun gate,
-// aerial perspective over the lit geometry afterwards.
-void GameScene::addSkyHooks() {
-  namespace rg = render_graph;
-  renderer_->addHook(passes::HookStage::PreLighting, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    auto& bb = g.blackboard();
-    atmosphere_->setSkyViewInputs(in.camera.position, in.towardSun);
-    // The first frame bakes the whole IBL; later gate firings re-bake one step per frame into the back
-    // set (DynamicSky::requestBake), so walking never costs a whole-bake frame.
-    const glm::vec3 bakeAt = sim_.controller().state().position;
-    passes::DynamicSky::Handles ibl;
-    if (sky_->bakeCount() == 0) {
-      ibl = sky_->addBakePass(g, in.towardSun, bakeAt);
-    } else {
-      if (in.sunMovedPastGate) sky_->requestBake(in.towardSun, bakeAt);
-      ibl = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
-    }
-    bb.add<passes::IblData>(passes::IblData{ibl.irradiance, ibl.prefiltered, ibl.brdfLut, sky_->prefilteredMips()});
-    struct Target {
-      rg::TextureHandle hdr;
-    };
-    const glm::ivec2 size = renderer_->size();
-    // Sky and lighting together write every pixel, so the target needs no clear.
-    const auto& t = g.addPass<Target>(
-        "HdrTarget",
-        [&](rg::PassBuilder& b, Target& d) { d.hdr = b.create("hdr", {GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1}); },
-        [](const Target&, rg::PassResources&) {});
-    const rg::TextureHandle hdr = atmosphere_->addSkyPass(g, t.hdr, bb.get<passes::GBufferData>().depth);
-    bb.add<passes::HdrData>(passes::HdrData{hdr, true});
-  });
-  renderer_->addHook(passes::HookStage::PostLighting, [this](rg::RenderGraph& g, const passes::FrameInputs&) {
-    auto& bb = g.blackboard();
-    auto& hdr = bb.get<passes::HdrData>();
-    hdr.hdr = atmosphere_->addAerialPerspectivePass(g, hdr.hdr, bb.get<passes::GBufferData>().depth);
-  });
-  renderer_->addHook(passes::HookStage::PostLighting, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    clouds_->addToGraph(g, in, renderer_->size());
-  });
 }
 
 void GameScene::step(const platform::InputState& input, double dt) {
@@ -197,6 +135,7 @@ passes::FrameInputs GameScene::frameInputs() const {
   in.dt = static_cast<float>(dtSinceRender_ > 0.0 ? dtSinceRender_ : 1.0 / 60.0);
   in.planetRadius = planet::kPlanetRadius;
   in.disableHorizonFade = true; // the player-pinned sun goes below world y=0 on the south (spec §8)
+  in.bakePosition = sim_.controller().state().position;
   return in;
 }
 
@@ -204,7 +143,7 @@ void GameScene::render(glm::ivec2 size) {
   if (size != size_ && size.x > 0 && size.y > 0) onFramebufferResize(size);
   if (sim_.regenerations() != regenerationsSeen_) { // R: a new planet is a camera cut for TAA
     regenerationsSeen_ = sim_.regenerations();
-    taa_->reset();
+    renderer_->taa()->reset();
   }
   planet_->sync(sim_.density());
   const auto& st = sim_.controller().state();
@@ -250,7 +189,7 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["march_count"] = planet_->marchCount();
   j["triangle_count"] = renderer_->triangleCount();
   j["quality"] = passes::qualityName(quality_.quality);
-  j["sky_view_lut_builds"] = atmosphere_->skyViewBuilds();
+  j["sky_view_lut_builds"] = renderer_->atmosphere()->skyViewBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
   j["terrain_mesh_bytes"] = planet_->meshBytes();
   if (!planet_->poolError().empty()) j["terrain_pool_error"] = planet_->poolError();

@@ -1,5 +1,5 @@
-// GameScene: the game itself. Owns the simulation (CPU truth), the planet's GPU mirror, the sky and
-// the renderer, and turns each simulation state into one FrameInputs for the renderer.
+// GameScene: the game itself. Owns the simulation (CPU truth), the planet's GPU mirror, the astronaut
+// and the renderer (every feature on), and turns each simulation state into one FrameInputs.
 #pragma once
 
 #include "app/scene.h"
@@ -21,14 +21,6 @@ namespace gpu {
 class AstronautRenderer;
 }
 } // namespace terranaut::astronaut
-namespace terranaut::passes {
-class Atmosphere;
-class DynamicSky;
-class PlanetClouds;
-class Gtao;
-class Taa;
-class Bloom;
-}
 
 namespace terranaut::app {
 
@@ -53,24 +45,18 @@ public:
 
 private:
   passes::FrameInputs frameInputs() const;
-  void addSkyHooks();
   void loadAstronaut(const gl::ShaderLoader& shaders);
 
   const Options& options_;
   game::Simulation sim_;
-  std::unique_ptr<passes::Renderer> renderer_;
+  // Declared before the renderer, which holds pointers to them as drawers.
   std::unique_ptr<planet::PlanetGpu> planet_;
-  std::unique_ptr<passes::Atmosphere> atmosphere_;
-  std::unique_ptr<passes::DynamicSky> sky_;
-  std::unique_ptr<passes::PlanetClouds> clouds_;
-  std::unique_ptr<passes::Gtao> gtao_;
-  std::unique_ptr<passes::Taa> taa_;
-  std::unique_ptr<passes::Bloom> bloom_;
+  std::unique_ptr<astronaut::gpu::AstronautRenderer> astronautGpu_;
+  std::unique_ptr<passes::Renderer> renderer_;
   std::uint64_t regenerationsSeen_ = 0;
   std::unique_ptr<Hud> hud_;
   std::unique_ptr<astronaut::Model> model_;
   std::unique_ptr<astronaut::AnimationStateMachine> animation_;
-  std::unique_ptr<astronaut::gpu::AstronautRenderer> astronautGpu_;
   glm::ivec2 size_;
   bool windowed_;
   std::string backend_, rendererName_;

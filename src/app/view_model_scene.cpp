@@ -86,7 +86,7 @@ ViewModelScene::ViewModelScene(const SceneContext& ctx) : options_(ctx.options),
   const float radius = 0.5f * glm::length(hi3 - lo3);
   ground_ = std::make_unique<astronaut::gpu::GroundDisc>(
       ctx.shaders, glm::vec3(framing_.target.x, lo3.y, framing_.target.z), std::max(radius * 2.5f, 1e-3f));
-  drawer_->attach(*renderer_);
+  renderer_->addGeometry(drawer_.get());
   renderer_->addGeometry(ground_.get());
 }
 

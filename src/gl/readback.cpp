@@ -4,6 +4,12 @@
 #include <cstring>
 
 namespace terranaut::gl {
+void hostAccessBarrier() {
+  // A stall is fine here: the caller is about to wait for the data anyway.
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT |
+                  GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+}
+
 std::vector<std::uint8_t> readTextureRgba8TopFirst(GLuint texture, int width, int height) {
   const size_t row = static_cast<size_t>(width) * 4;
   std::vector<std::uint8_t> bottomFirst(row * static_cast<size_t>(height));

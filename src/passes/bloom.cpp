@@ -22,9 +22,8 @@ int Bloom::levelCount(glm::ivec2 size, int maxLevels) {
   return std::max(n, 1);
 }
 
-void Bloom::addToGraph(rg::RenderGraph& graph, const FrameInputs& /*in*/, glm::ivec2 size) {
-  rg::Blackboard& bb = graph.blackboard();
-  const HdrData hdrIn = bb.get<HdrData>();
+rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
+  const glm::ivec2 size{graph.desc(hdr).width, graph.desc(hdr).height};
   const int levels = levelCount(size, settings_.maxLevels);
   const glm::ivec2 half = glm::max(size / 2, glm::ivec2(1));
   const BloomSettings s = settings_;
@@ -35,7 +34,7 @@ void Bloom::addToGraph(rg::RenderGraph& graph, const FrameInputs& /*in*/, glm::i
   const DownData& dn = graph.addPass<DownData>(
       "Bloom.downsample",
       [&](rg::PassBuilder& b, DownData& d) {
-        d.hdr = b.read(hdrIn.hdr, rg::Usage::Sampled);
+        d.hdr = b.read(hdr, rg::Usage::Sampled);
         d.down = b.write(b.create("bloom.down", {GL_TEXTURE_2D, GL_RGBA16F, half.x, half.y, 1, levels}),
                          rg::Usage::StorageWrite);
       },
@@ -43,7 +42,8 @@ void Bloom::addToGraph(rg::RenderGraph& graph, const FrameInputs& /*in*/, glm::i
         down_.use();
         glBindSampler(0, sampler_.id());
         for (int level = 0; level < levels; ++level) {
-          if (level > 0) glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+          if (level > 0)
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
           glBindTextureUnit(0, res.texture(level == 0 ? d.hdr : d.down));
           glUniform1f(down_.uniform("uSrcLod"), level == 0 ? 0.0f : static_cast<float>(level - 1));
           glUniform1i(down_.uniform("uKaris"), level == 0 && s.karis ? 1 : 0);
@@ -93,7 +93,7 @@ void Bloom::addToGraph(rg::RenderGraph& graph, const FrameInputs& /*in*/, glm::i
   const MixData& mx = graph.addPass<MixData>(
       "Bloom.mix",
       [&](rg::PassBuilder& b, MixData& d) {
-        d.hdr = b.read(hdrIn.hdr, rg::Usage::Sampled);
+        d.hdr = b.read(hdr, rg::Usage::Sampled);
         d.bloom = b.read(accumulated, rg::Usage::Sampled);
         d.out = b.write(b.create("hdr.bloom", {GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1}),
                         rg::Usage::StorageWrite);
@@ -109,7 +109,7 @@ void Bloom::addToGraph(rg::RenderGraph& graph, const FrameInputs& /*in*/, glm::i
         mix_.dispatchCovering(res.desc(d.out).width, res.desc(d.out).height);
         glBindSampler(1, 0);
       });
-  bb.add<HdrData>(HdrData{mx.out, hdrIn.skyWritten});
+  return mx.out;
 }
 
 } // namespace terranaut::passes

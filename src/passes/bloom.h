@@ -1,5 +1,5 @@
 // Bloom: threshold-free, energy-conserving bloom (Jimenez, "Next Generation Post Processing in Call of
-// Duty: Advanced Warfare", 2014) as a PostProcess hook after TAA: 13-tap downsample chain to ~1/32
+// Duty: Advanced Warfare", 2014) after TAA: 13-tap downsample chain to ~1/32
 // res (Karis average on the first mip), 3x3 tent upsample-and-accumulate, lerp into the HDR.
 #pragma once
 #include "gl/objects.h"
@@ -18,8 +18,8 @@ struct BloomSettings {
 class Bloom {
 public:
   explicit Bloom(const gl::ShaderLoader& loader, BloomSettings settings = {});
-  // PostProcess: reads HdrData (render size `size`), writes a new HDR texture, republishes HdrData.
-  void addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size);
+  // Reads hdr, returns a new HDR texture of its size with the bloom mixed in.
+  rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr);
   BloomSettings& settings() { return settings_; }
   // Levels of the chain for a render size: halvings from 1/2 while both sides stay >= 2.
   static int levelCount(glm::ivec2 size, int maxLevels);

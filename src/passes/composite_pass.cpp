@@ -10,23 +10,23 @@ CompositePass::CompositePass(const gl::ShaderLoader& loader)
                      "composite.shadowCompare"),
       linearSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "composite.linear") {}
 
-void CompositePass::addToGraph(rg::RenderGraph& graph, DebugView view, rg::TextureHandle output,
-                               glm::vec3 skyColor, float litExposure) {
-  if (view == DebugView::Final) addComposite(graph, output);
-  else addDebugView(graph, view, output, skyColor, litExposure);
+rg::TextureHandle CompositePass::add(rg::RenderGraph& graph, DebugView view, const FrameResources& frame,
+                                     rg::TextureHandle output, Params params) {
+  return view == DebugView::Final ? addComposite(graph, frame, output)
+                                  : addDebugView(graph, view, frame, output, params);
 }
 
-void CompositePass::addComposite(rg::RenderGraph& graph, rg::TextureHandle output) {
+rg::TextureHandle CompositePass::addComposite(rg::RenderGraph& graph, const FrameResources& frame,
+                                              rg::TextureHandle output) {
   struct Data {
     rg::TextureHandle hdr, out;
     rg::BufferHandle exposure;
   };
-  rg::Blackboard& bb = graph.blackboard();
   const Data& d = graph.addPass<Data>(
       "Composite",
       [&](rg::PassBuilder& b, Data& data) {
-        data.hdr = b.read(bb.get<HdrData>().hdr, rg::Usage::Sampled);
-        data.exposure = b.read(bb.get<ExposureData>().exposure, rg::Usage::SsboRead);
+        data.hdr = b.read(frame.hdr, rg::Usage::Sampled);
+        data.exposure = b.read(frame.exposure.exposure, rg::Usage::SsboRead);
         data.out = b.write(output, rg::Usage::StorageWrite);
         b.sideEffect();
       },
@@ -38,53 +38,49 @@ void CompositePass::addComposite(rg::RenderGraph& graph, rg::TextureHandle outpu
         const auto& desc = res.desc(data.out);
         composite_.dispatchCovering(desc.width, desc.height);
       });
-  bb.add<OutputData>(OutputData{d.out});
+  return d.out;
 }
 
-void CompositePass::addDebugView(rg::RenderGraph& graph, DebugView view, rg::TextureHandle output,
-                                 glm::vec3 skyColor, float litExposure) {
+rg::TextureHandle CompositePass::addDebugView(rg::RenderGraph& graph, DebugView view,
+                                              const FrameResources& frame, rg::TextureHandle output,
+                                              Params params) {
   struct Data {
-    rg::TextureHandle albedo, normal, depth, motion, ao, shadow, hdr, sky, out;
-    bool hasSky = false;
+    rg::TextureHandle albedo, normal, depth, motion, ao, shadow, hdr, out;
   };
-  rg::Blackboard& bb = graph.blackboard();
   const Data& d = graph.addPass<Data>(
       "DebugView",
       [&](rg::PassBuilder& b, Data& data) {
-        const GBufferData& g = bb.get<GBufferData>();
+        const GBufferData& g = frame.gbuffer;
         data.albedo = b.read(g.albedo, rg::Usage::Sampled);
         data.normal = b.read(g.normal, rg::Usage::Sampled);
         data.depth = b.read(g.depth, rg::Usage::Sampled);
         data.motion = b.read(g.motion, rg::Usage::Sampled);
-        data.ao = b.read(bb.get<AoData>().ao, rg::Usage::Sampled);
-        data.shadow = b.read(bb.get<ShadowData>().cascades, rg::Usage::Sampled);
-        data.hdr = b.read(bb.get<HdrData>().hdr, rg::Usage::Sampled);
-        if (const SkyData* sky = bb.tryGet<SkyData>()) {
-          data.sky = b.read(sky->sky, rg::Usage::Sampled);
-          data.hasSky = true;
-        }
+        data.ao = b.read(frame.ao.ao, rg::Usage::Sampled);
+        data.shadow = b.read(frame.shadow.cascades, rg::Usage::Sampled);
+        data.hdr = b.read(frame.hdr, rg::Usage::Sampled);
         data.out = b.write(output, rg::Usage::StorageWrite);
         b.sideEffect();
       },
-      [this, view, skyColor, litExposure](const Data& data, rg::PassResources& res) {
+      [this, view, params](const Data& data, rg::PassResources& res) {
         debug_.use();
         const rg::TextureHandle inputs[] = {data.albedo, data.normal, data.depth, data.motion,
                                             data.ao,     data.shadow, data.hdr};
-        for (GLuint unit = 0; unit < 7; ++unit) glBindTextureUnit(unit, res.texture(inputs[unit]));
-        glBindTextureUnit(7, data.hasSky ? res.texture(data.sky) : res.texture(data.hdr));
+        for (GLuint unit = 0; unit < 7; ++unit)
+          glBindTextureUnit(unit, res.texture(inputs[unit]));
+        glBindTextureUnit(7, res.texture(data.hdr)); // the sky view shows the HDR where depth == 0
         glBindSampler(4, linearSampler_.id());
         glBindSampler(5, shadowSampler_.id());
         glUniform1i(debug_.uniform("uDebugView"), static_cast<int>(view));
-        glUniform1i(debug_.uniform("uHasSky"), data.hasSky ? 1 : 0);
-        glUniform3f(debug_.uniform("uSkyColor"), skyColor.x, skyColor.y, skyColor.z);
-        glUniform1f(debug_.uniform("uLitExposure"), litExposure);
+        glUniform1i(debug_.uniform("uHasSky"), 0);
+        glUniform3f(debug_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
+        glUniform1f(debug_.uniform("uLitExposure"), params.litExposure);
         glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         const auto& desc = res.desc(data.out);
         debug_.dispatchCovering(desc.width, desc.height);
         glBindSampler(4, 0);
         glBindSampler(5, 0);
       });
-  bb.add<OutputData>(OutputData{d.out});
+  return d.out;
 }
 
 } // namespace terranaut::passes

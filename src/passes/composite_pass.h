@@ -11,14 +11,20 @@ namespace terranaut::passes {
 class CompositePass {
 public:
   explicit CompositePass(const gl::ShaderLoader& loader);
-  // Reads HdrData + ExposureData (Final) or the view's inputs; writes `output` (imported, RGBA8).
-  void addToGraph(rg::RenderGraph& graph, DebugView view, rg::TextureHandle output, glm::vec3 skyColor,
-                  float litExposure);
+  struct Params {
+    glm::vec3 skyColor{0.0f}; // debug views: the sky where no sky pass ran
+    float litExposure = 1.0f; // --view lit: HDR x this
+  };
+  // Final: frame.hdr x frame.exposure, tonemapped; other views: the intermediate they name. Writes
+  // `output` (imported, RGBA8) and returns its new version.
+  rg::TextureHandle add(rg::RenderGraph& graph, DebugView view, const FrameResources& frame,
+                        rg::TextureHandle output, Params params);
 
 private:
-  void addComposite(rg::RenderGraph& graph, rg::TextureHandle output);
-  void addDebugView(rg::RenderGraph& graph, DebugView view, rg::TextureHandle output, glm::vec3 skyColor,
-                    float litExposure);
+  rg::TextureHandle addComposite(rg::RenderGraph& graph, const FrameResources& frame,
+                                 rg::TextureHandle output);
+  rg::TextureHandle addDebugView(rg::RenderGraph& graph, DebugView view, const FrameResources& frame,
+                                 rg::TextureHandle output, Params params);
   gl::Program composite_, debug_;
   gl::Sampler shadowSampler_, linearSampler_;
 };

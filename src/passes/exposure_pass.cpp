@@ -1,6 +1,8 @@
 // AutoExposurePass: clear + histogram dispatch, then a one-group metering/adaptation dispatch.
 #include "passes/exposure_pass.h"
 
+#include "gl/readback.h"
+
 namespace terranaut::passes {
 
 AutoExposurePass::AutoExposurePass(const gl::ShaderLoader& loader)
@@ -16,27 +18,16 @@ void AutoExposurePass::reset(float exposure) {
   ExposureState s;
   s.exposure = exposure;
   s.target = exposure;
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::hostAccessBarrier(); // the adapt dispatch may still be storing into it
   state_.upload(&s, sizeof(s));
-  stateWritten_ = false;
 }
 
-void AutoExposurePass::addToGraph(rg::RenderGraph& graph, const ExposureSettings& settings) {
-  rg::Blackboard& bb = graph.blackboard();
-  HdrData hdr = bb.get<HdrData>();
-  ExposureData e = addToGraph(graph, hdr.hdr, settings);
-  bb.add<ExposureData>(e);
-}
-
-ExposureData AutoExposurePass::addToGraph(rg::RenderGraph& graph, rg::TextureHandle hdr,
-                                          const ExposureSettings& settings) {
-  // Last frame's adapt dispatch stored into the state with SSBO writes; the import says so, and the
-  // graph puts the SHADER_STORAGE barrier before this frame's first access.
-  rg::BufferHandle state = graph.importBuffer("exposure.state", {sizeof(ExposureState)}, state_.id(),
-                                              rg::ImportOptions{stateWritten_});
-  rg::BufferHandle hist = graph.importBuffer("exposure.histogram", {histogram_.size()}, histogram_.id(),
-                                             rg::ImportOptions{stateWritten_});
-  stateWritten_ = true;
+ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
+                                   const ExposureSettings& settings) {
+  // Last frame's histogram and adapt dispatches stored into these with SSBO writes; the graph carried
+  // those hazards and derives this frame's barriers from them.
+  rg::BufferHandle state = graph.importBuffer("exposure.state", {sizeof(ExposureState)}, state_.id());
+  rg::BufferHandle hist = graph.importBuffer("exposure.histogram", {histogram_.size()}, histogram_.id());
 
   struct HistData {
     rg::TextureHandle hdr;
@@ -46,13 +37,12 @@ ExposureData AutoExposurePass::addToGraph(rg::RenderGraph& graph, rg::TextureHan
       "Exposure.histogram",
       [&](rg::PassBuilder& b, HistData& d) {
         d.hdr = b.read(hdr, rg::Usage::Sampled);
-        d.hist = b.write(hist, rg::Usage::SsboWrite);
+        // Cleared by a buffer update, then accumulated by atomics in the same pass.
+        d.hist = b.write(b.write(hist, rg::Usage::TransferWrite), rg::Usage::SsboWrite);
       },
       [this](const HistData& d, rg::PassResources& res) {
         const GLuint buf = res.buffer(d.hist);
-        // A plain GL clear, ordered after last frame's shader reads by the SHADER_STORAGE barrier.
         glClearNamedBufferData(buf, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         histogramProg_.use();
         glBindTextureUnit(0, res.texture(d.hdr));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buf);
@@ -90,14 +80,14 @@ ExposureData AutoExposurePass::addToGraph(rg::RenderGraph& graph, rg::TextureHan
 }
 
 ExposureState AutoExposurePass::readState() const {
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::hostAccessBarrier();
   ExposureState s;
   state_.read(&s, sizeof(s));
   return s;
 }
 
 std::vector<std::uint32_t> AutoExposurePass::readHistogram() const {
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::hostAccessBarrier();
   return histogram_.readAll<std::uint32_t>();
 }
 

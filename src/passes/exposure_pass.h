@@ -21,10 +21,8 @@ struct ExposureSettings {
 class AutoExposurePass {
 public:
   explicit AutoExposurePass(const gl::ShaderLoader& loader);
-  // Reads HdrData; publishes ExposureData.
-  void addToGraph(rg::RenderGraph& graph, const ExposureSettings& settings);
-  // Same, metering an explicit HDR handle (tests).
-  ExposureData addToGraph(rg::RenderGraph& graph, rg::TextureHandle hdr, const ExposureSettings& settings);
+  // Meters hdr into the histogram and adapts the exposure state (both persistent, imported).
+  ExposureData add(rg::RenderGraph& graph, rg::TextureHandle hdr, const ExposureSettings& settings);
 
   // Synchronous read-backs for tests and the HUD on request (they stall: not for every frame).
   ExposureState readState() const;
@@ -34,7 +32,6 @@ public:
 private:
   gl::Program histogramProg_, adaptProg_;
   gl::Buffer state_, histogram_;
-  bool stateWritten_ = false; // the previous frame's adapt wrote state_ with an image-less shader store
 };
 
 } // namespace terranaut::passes

@@ -17,10 +17,25 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
+namespace terranaut::render_graph {
+class RenderGraph;
+}
+
 namespace terranaut::passes {
+
+struct DrawerBufferHandles; // render_data.h
+
+// GL buffers a drawer pulls from; imported into each frame's graph so passes can declare them (0 = none).
+struct GeometryBuffers {
+  GLuint vertices = 0;
+  std::size_t vertexBytes = 0;
+  GLuint indirect = 0;
+  std::size_t indirectBytes = 0;
+};
 
 enum class DebugView { Final, Albedo, Normal, Depth, Shadow, Cascades, Sky, Lit, Ao, Motion };
 
@@ -57,6 +72,7 @@ struct FrameInputs {
   glm::vec3 sunColor{1.0f, 0.96f, 0.9f};
   float sunIntensity = 3.0f;        // sun illuminance scale (HDR units)
   bool disableHorizonFade = false;  // flat-world default fades a sun below world y=0; Terranaut sets true (spec §8)
+  glm::vec3 bakePosition{0.0f};     // where the sky IBL is baked from (the player) when the gate opens
 };
 
 // std140 mirror of glsl/lib/view_uniforms.glsl (binding 0).
@@ -98,6 +114,11 @@ public:
   virtual void drawGBuffer(GLuint viewUbo) = 0;
   virtual void drawShadow(const glm::mat4& lightViewProj, int cascade) = 0;
   virtual std::uint64_t triangleCount() const { return 0; }
+  // The buffers it pulls from, asked every frame (they may grow).
+  virtual GeometryBuffers buffers() const { return {}; }
+  // GPU work that updates those buffers before the frame's draws (the planet's march, the astronaut's
+  // skinning): adds passes that write `handles` and stores the written versions back.
+  virtual void addGpuUpdate(render_graph::RenderGraph& /*graph*/, DrawerBufferHandles& /*handles*/) {}
 };
 
 } // namespace terranaut::passes

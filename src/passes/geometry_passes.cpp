@@ -9,24 +9,28 @@ namespace terranaut::passes {
 
 namespace {
 // Declares each drawer's vertex-pull and indirect buffers, so compute that writes them runs first.
-void declareDrawerBuffers(rg::PassBuilder& b, rg::Blackboard& bb, const std::vector<GeometryDrawer*>& drawers) {
-  GeometryBufferHandles* handles = bb.tryGet<GeometryBufferHandles>();
-  if (!handles) return;
-  for (GeometryDrawer* d : drawers) {
-    GeometryBufferHandles::Entry* e = handles->find(d);
-    if (!e) continue;
-    if (e->vertices.valid()) b.read(e->vertices, rg::Usage::VertexPull);
-    if (e->indirect.valid()) b.read(e->indirect, rg::Usage::IndirectArgs);
+void declareDrawerBuffers(rg::PassBuilder& b, const GeometryBufferHandles& geometry) {
+  for (const GeometryBufferHandles::Entry& e : geometry.entries) {
+    if (e.vertices.valid())
+      b.read(e.vertices, rg::Usage::VertexPull);
+    if (e.indirect.valid())
+      b.read(e.indirect, rg::Usage::IndirectArgs);
   }
+}
+std::vector<GeometryDrawer*> drawersOf(const GeometryBufferHandles& geometry) {
+  std::vector<GeometryDrawer*> drawers;
+  for (const GeometryBufferHandles::Entry& e : geometry.entries)
+    drawers.push_back(e.drawer);
+  return drawers;
 }
 } // namespace
 
 GBufferPass::GBufferPass() : fbo_("gbuffer.fbo"), emptyVao_("gbuffer.emptyVao") {}
 
-void GBufferPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, const std::vector<GeometryDrawer*>& drawers,
+GBufferData GBufferPass::add(rg::RenderGraph& graph, glm::ivec2 size, const GeometryBufferHandles& geometry,
                              GLuint viewUbo) {
-  rg::Blackboard& bb = graph.blackboard();
-  const GBufferData& d = graph.addPass<GBufferData>(
+  const std::vector<GeometryDrawer*> drawers = drawersOf(geometry);
+  return graph.addPass<GBufferData>(
       "GBuffer",
       [&](rg::PassBuilder& b, GBufferData& g) {
         auto make = [&](const char* name, GLenum fmt) {
@@ -37,7 +41,7 @@ void GBufferPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, const std:
         g.material = b.write(make("gbuffer.material", GL_RG8), rg::Usage::ColorAttachment);
         g.motion = b.write(make("gbuffer.motion", GL_RG16F), rg::Usage::ColorAttachment);
         g.depth = b.write(make("gbuffer.depth", GL_DEPTH_COMPONENT32F), rg::Usage::DepthAttachment);
-        declareDrawerBuffers(b, bb, drawers);
+        declareDrawerBuffers(b, geometry);
       },
       [this, drawers, viewUbo, size](const GBufferData& g, rg::PassResources& res) {
         const GLuint fbo = fbo_.id();
@@ -50,7 +54,8 @@ void GBufferPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, const std:
                                GL_COLOR_ATTACHMENT3};
         glNamedFramebufferDrawBuffers(fbo, 4, bufs);
         const float zero[4] = {0, 0, 0, 0};
-        for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(fbo, GL_COLOR, i, zero);
+        for (int i = 0; i < 4; ++i)
+          glClearNamedFramebufferfv(fbo, GL_COLOR, i, zero);
         const float farDepth = 0.0f; // reverse-Z
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &farDepth);
 
@@ -65,11 +70,11 @@ void GBufferPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, const std:
         glDisable(GL_BLEND);
         glBindBufferBase(GL_UNIFORM_BUFFER, 0, viewUbo);
         glBindVertexArray(emptyVao_.id());
-        for (GeometryDrawer* drawer : drawers) drawer->drawGBuffer(viewUbo);
+        for (GeometryDrawer* drawer : drawers)
+          drawer->drawGBuffer(viewUbo);
         glBindVertexArray(0);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
       });
-  bb.add<GBufferData>(d);
 }
 
 ShadowPass::ShadowPass(int resolution, bool polygonOffsetClamp)
@@ -78,13 +83,15 @@ ShadowPass::ShadowPass(int resolution, bool polygonOffsetClamp)
     fbos_[static_cast<std::size_t>(i)] = gl::Framebuffer("shadow.cascade" + std::to_string(i));
 }
 
-void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                            const std::vector<GeometryDrawer*>& drawers, int count) {
+ShadowData ShadowPass::add(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
+                           const GeometryBufferHandles& geometry, int count) {
   struct Data {
     rg::TextureHandle map;
   };
-  rg::Blackboard& bb = graph.blackboard();
-  rg::TextureHandle map;
+  const std::vector<GeometryDrawer*> drawers = drawersOf(geometry);
+  rg::TextureHandle map =
+      graph.createTexture("shadow.cascades", {GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, resolution_,
+                                              resolution_, kCascadeCount, 1});
   static const char* kNames[kCascadeCount] = {"Shadow.cascade0", "Shadow.cascade1", "Shadow.cascade2",
                                               "Shadow.cascade3"};
   for (int c = 0; c < std::clamp(count, 1, kCascadeCount); ++c) {
@@ -92,11 +99,8 @@ void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kC
     const Data& d = graph.addPass<Data>(
         kNames[c],
         [&](rg::PassBuilder& b, Data& data) {
-          if (c == 0)
-            map = b.create("shadow.cascades",
-                           {GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, resolution_, resolution_, kCascadeCount, 1});
           data.map = b.write(map, rg::Usage::DepthAttachment);
-          declareDrawerBuffers(b, bb, drawers);
+          declareDrawerBuffers(b, geometry);
         },
         [this, c, lightViewProj, drawers](const Data& data, rg::PassResources& res) {
           const GLuint fbo = fbos_[static_cast<std::size_t>(c)].id();
@@ -121,10 +125,13 @@ void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kC
           // Casters between the light and the cascade's near plane are clamped, not clipped.
           glEnable(GL_DEPTH_CLAMP);
           glEnable(GL_POLYGON_OFFSET_FILL);
-          if (offsetClamp_) glPolygonOffsetClamp(2.0f, 2.0f, 0.002f);
-          else glPolygonOffset(2.0f, 2.0f);
+          if (offsetClamp_)
+            glPolygonOffsetClamp(2.0f, 2.0f, 0.002f);
+          else
+            glPolygonOffset(2.0f, 2.0f);
           glBindVertexArray(emptyVao_.id());
-          for (GeometryDrawer* drawer : drawers) drawer->drawShadow(lightViewProj, c);
+          for (GeometryDrawer* drawer : drawers)
+            drawer->drawShadow(lightViewProj, c);
           glBindVertexArray(0);
           glDisable(GL_POLYGON_OFFSET_FILL);
           glDisable(GL_DEPTH_CLAMP);
@@ -132,7 +139,7 @@ void ShadowPass::addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kC
         });
     map = d.map;
   }
-  bb.add<ShadowData>(ShadowData{map});
+  return ShadowData{map};
 }
 
 } // namespace terranaut::passes

@@ -1,5 +1,5 @@
-// The rasterising passes: G-buffer fill and the cascaded shadow maps. Both walk the registered
-// GeometryDrawers and declare the buffers each drawer pulls from (GeometryBufferHandles).
+// The rasterising passes: G-buffer fill and the cascaded shadow maps. Both walk the frame's drawers
+// and declare the buffers each drawer pulls from (GeometryBufferHandles).
 #pragma once
 #include "gl/objects.h"
 #include "passes/cascades.h"
@@ -14,8 +14,8 @@ namespace terranaut::passes {
 class GBufferPass {
 public:
   GBufferPass();
-  // Creates and clears the G-buffer, draws every drawer; publishes GBufferData.
-  void addToGraph(rg::RenderGraph& graph, glm::ivec2 size, const std::vector<GeometryDrawer*>& drawers,
+  // Creates and clears the G-buffer and draws every drawer into it.
+  GBufferData add(rg::RenderGraph& graph, glm::ivec2 size, const GeometryBufferHandles& geometry,
                   GLuint viewUbo);
 
 private:
@@ -27,10 +27,10 @@ class ShadowPass {
 public:
   ShadowPass(int resolution, bool polygonOffsetClamp);
   int resolution() const { return resolution_; }
-  // One sub-pass per cascade layer (clear + draw); publishes ShadowData.
-  // Only the first `count` cascades are drawn (quality presets); the map keeps kCascadeCount layers.
-  void addToGraph(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
-                  const std::vector<GeometryDrawer*>& drawers, int count = kCascadeCount);
+  // One sub-pass per cascade layer (clear + draw). Only the first `count` cascades are drawn
+  // (quality presets); the map keeps kCascadeCount layers.
+  ShadowData add(rg::RenderGraph& graph, const std::array<Cascade, kCascadeCount>& cascades,
+                 const GeometryBufferHandles& geometry, int count = kCascadeCount);
 
 private:
   int resolution_;

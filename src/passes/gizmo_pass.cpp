@@ -6,21 +6,19 @@ namespace terranaut::passes {
 BrushGizmoPass::BrushGizmoPass(const gl::ShaderLoader& loader)
     : program_(gl::Program::compute(loader, "gizmo/brush.comp.glsl")) {}
 
-void BrushGizmoPass::addToGraph(rg::RenderGraph& graph, const BrushInputs& brush, GLuint viewUbo) {
-  if (!brush.visible) return;
+rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
+                                      const BrushInputs& brush) {
   struct Data {
     rg::TextureHandle depth, hdr;
   };
-  rg::Blackboard& bb = graph.blackboard();
   const Data& d = graph.addPass<Data>(
       "BrushGizmo",
       [&](rg::PassBuilder& b, Data& data) {
-        data.depth = b.read(bb.get<GBufferData>().depth, rg::Usage::Sampled);
-        data.hdr = b.write(bb.get<HdrData>().hdr, rg::Usage::StorageWrite); // load + store per pixel
+        data.depth = b.read(depth, rg::Usage::Sampled);
+        data.hdr = b.write(hdr, rg::Usage::StorageWrite); // load + store per pixel
       },
-      [this, brush, viewUbo](const Data& data, rg::PassResources& res) {
+      [this, brush](const Data& data, rg::PassResources& res) {
         program_.use();
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, viewUbo);
         const glm::vec3 color = brush.carve ? glm::vec3(1.0f, 0.12f, 0.08f) : glm::vec3(0.15f, 1.0f, 0.2f);
         glUniform4f(program_.uniform("uSphere"), brush.center.x, brush.center.y, brush.center.z, brush.radius);
         glUniform3f(program_.uniform("uColor"), color.x, color.y, color.z);
@@ -30,7 +28,7 @@ void BrushGizmoPass::addToGraph(rg::RenderGraph& graph, const BrushInputs& brush
         const auto& desc = res.desc(data.hdr);
         program_.dispatchCovering(desc.width, desc.height);
       });
-  bb.get<HdrData>().hdr = d.hdr;
+  return d.hdr;
 }
 
 } // namespace terranaut::passes

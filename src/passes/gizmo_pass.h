@@ -12,8 +12,10 @@ namespace terranaut::passes {
 class BrushGizmoPass {
 public:
   explicit BrushGizmoPass(const gl::ShaderLoader& loader);
-  // Reads GBufferData.depth, rewrites HdrData.hdr. Adds nothing when the brush is hidden.
-  void addToGraph(rg::RenderGraph& graph, const BrushInputs& brush, GLuint viewUbo);
+  // Blends the sphere into hdr (read-modify-write), depth-tested against depth.
+  rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
+                        const BrushInputs& brush);
+
 private:
   gl::Program program_; // compute: analytic ray-sphere per pixel (see glsl/gizmo/brush.comp.glsl)
 };

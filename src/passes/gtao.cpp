@@ -20,9 +20,8 @@ Gtao::Gtao(const gl::ShaderLoader& loader, GtaoSettings settings)
       denoise_(gl::Program::compute(loader, "gtao/denoise.comp.glsl")),
       upsample_(gl::Program::compute(loader, "gtao/upsample.comp.glsl")) {}
 
-void Gtao::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size) {
-  rg::Blackboard& bb = graph.blackboard();
-  const GBufferData& g = bb.get<GBufferData>();
+AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs& in) {
+  const glm::ivec2 size{graph.desc(g.depth).width, graph.desc(g.depth).height};
   const glm::ivec2 half = (size + 1) / 2;
   const GtaoSettings s = settings_;
   const rg::TextureDesc halfDesc{GL_TEXTURE_2D, GL_RG16F, half.x, half.y, 1, 1};
@@ -95,7 +94,7 @@ void Gtao::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 
         const auto& desc = res.desc(d.ao);
         upsample_.dispatchCovering(desc.width, desc.height);
       });
-  bb.add<AoData>(AoData{up.ao});
+  return AoData{up.ao};
 }
 
 } // namespace terranaut::passes

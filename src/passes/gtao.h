@@ -1,4 +1,4 @@
-// Gtao: ground-truth ambient occlusion (Jimenez et al. 2016) as a PostGBuffer hook: half-res horizon
+// Gtao: ground-truth ambient occlusion (Jimenez et al. 2016) after the G-buffer: half-res horizon
 // search over the G-buffer depth + normal, depth-aware 4x4 denoise, depth-aware upsample -> AoData.
 #pragma once
 #include "gl/program.h"
@@ -24,8 +24,8 @@ struct GtaoSettings {
 class Gtao {
 public:
   explicit Gtao(const gl::ShaderLoader& loader, GtaoSettings settings = {});
-  // PostGBuffer: reads GBufferData depth + normal (render size `size`), publishes AoData (R8, full res).
-  void addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size);
+  // Reads the G-buffer depth + normal; returns AoData (R8, the depth's size).
+  AoData add(rg::RenderGraph& graph, const GBufferData& gbuffer, const FrameInputs& in);
   GtaoSettings& settings() { return settings_; }
 
 private:

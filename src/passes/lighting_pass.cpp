@@ -64,74 +64,70 @@ IblTextures DeferredLightingPass::fallbackIbl() const {
   return f;
 }
 
-void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, glm::vec3 skyColor) {
+IblData DeferredLightingPass::importIbl(rg::RenderGraph& graph) const {
+  const IblTextures fb = fallbackIbl();
+  IblTextures ibl = ibl_;
+  if (!ibl.irradiance)
+    ibl.irradiance = fb.irradiance;
+  if (!ibl.prefiltered)
+    ibl.prefiltered = fb.prefiltered, ibl.prefilteredMips = 1;
+  if (!ibl.brdfLut)
+    ibl.brdfLut = fb.brdfLut;
+  IblData d;
+  d.irradiance = graph.importTexture("ibl.irradiance", {GL_TEXTURE_CUBE_MAP, GL_RGBA16F}, ibl.irradiance);
+  d.prefiltered = graph.importTexture(
+      "ibl.prefiltered", {GL_TEXTURE_CUBE_MAP, GL_RGBA16F, 1, 1, 1, ibl.prefilteredMips}, ibl.prefiltered);
+  d.brdfLut = graph.importTexture("ibl.brdfLut", {GL_TEXTURE_2D, GL_RG16F}, ibl.brdfLut);
+  d.prefilteredMips = ibl.prefilteredMips;
+  d.intensity = ibl.intensity;
+  return d;
+}
+
+rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
+                                            const GBufferData& g, const ShadowData& shadow, const AoData& ao,
+                                            const IblData& ibl, Params params) {
   struct Data {
     GBufferData g;
     rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr;
-    bool writeSky = true;
   };
-  rg::Blackboard& bb = graph.blackboard();
-  IblData iblData;
-  if (const IblData* published = bb.tryGet<IblData>()) {
-    iblData = *published;
-  } else {
-    const IblTextures fb = fallbackIbl();
-    IblTextures ibl = ibl_;
-    if (!ibl.irradiance) ibl.irradiance = fb.irradiance;
-    if (!ibl.prefiltered) ibl.prefiltered = fb.prefiltered, ibl.prefilteredMips = 1;
-    if (!ibl.brdfLut) ibl.brdfLut = fb.brdfLut;
-    iblData.irradiance = graph.importTexture("ibl.irradiance", {GL_TEXTURE_CUBE_MAP, GL_RGBA16F}, ibl.irradiance);
-    iblData.prefiltered = graph.importTexture(
-        "ibl.prefiltered", {GL_TEXTURE_CUBE_MAP, GL_RGBA16F, 1, 1, 1, ibl.prefilteredMips}, ibl.prefiltered);
-    iblData.brdfLut = graph.importTexture("ibl.brdfLut", {GL_TEXTURE_2D, GL_RG16F}, ibl.brdfLut);
-    iblData.prefilteredMips = ibl.prefilteredMips;
-    iblData.intensity = ibl.intensity;
-  }
-
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
-        const GBufferData& g = bb.get<GBufferData>();
         data.g.albedo = b.read(g.albedo, rg::Usage::Sampled);
         data.g.normal = b.read(g.normal, rg::Usage::Sampled);
         data.g.material = b.read(g.material, rg::Usage::Sampled);
         data.g.depth = b.read(g.depth, rg::Usage::Sampled);
-        data.shadow = b.read(bb.get<ShadowData>().cascades, rg::Usage::Sampled);
-        data.ao = b.read(bb.get<AoData>().ao, rg::Usage::Sampled);
-        data.irradiance = b.read(iblData.irradiance, rg::Usage::Sampled);
-        data.prefiltered = b.read(iblData.prefiltered, rg::Usage::Sampled);
-        data.lut = b.read(iblData.brdfLut, rg::Usage::Sampled);
-        rg::TextureHandle hdr;
-        if (const HdrData* sky = bb.tryGet<HdrData>(); sky && sky->skyWritten) {
-          hdr = sky->hdr;
-          data.writeSky = false;
-        } else {
-          hdr = b.create("hdr", {GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1});
-        }
+        data.shadow = b.read(shadow.cascades, rg::Usage::Sampled);
+        data.ao = b.read(ao.ao, rg::Usage::Sampled);
+        data.irradiance = b.read(ibl.irradiance, rg::Usage::Sampled);
+        data.prefiltered = b.read(ibl.prefiltered, rg::Usage::Sampled);
+        data.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
-      [this, skyColor, mips = iblData.prefilteredMips, intensity = iblData.intensity](const Data& data,
-                                                                              rg::PassResources& res) {
+      [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
+                                                                            rg::PassResources& res) {
         program_.use();
         const rg::TextureHandle inputs[] = {data.g.albedo, data.g.normal, data.g.material, data.g.depth,
                                             data.ao,       data.shadow,   data.irradiance, data.prefiltered,
                                             data.lut};
-        for (GLuint unit = 0; unit < 9; ++unit) glBindTextureUnit(unit, res.texture(inputs[unit]));
+        for (GLuint unit = 0; unit < 9; ++unit)
+          glBindTextureUnit(unit, res.texture(inputs[unit]));
         glBindSampler(4, linearSampler_.id());
         glBindSampler(5, shadowSampler_.id());
         glBindSampler(6, cubeSampler_.id());
         glBindSampler(7, cubeSampler_.id());
         glBindSampler(8, linearSampler_.id());
-        glUniform1i(program_.uniform("uWriteSky"), data.writeSky ? 1 : 0);
-        glUniform3f(program_.uniform("uSkyColor"), skyColor.x, skyColor.y, skyColor.z);
+        glUniform1i(program_.uniform("uWriteSky"), params.writeSky ? 1 : 0);
+        glUniform3f(program_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
         glUniform1f(program_.uniform("uPrefilteredMaxMip"), static_cast<float>(mips - 1));
         glUniform1f(program_.uniform("uIblIntensity"), intensity);
         const auto& desc = res.desc(data.hdr);
         glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         program_.dispatchCovering(desc.width, desc.height);
-        for (GLuint unit = 4; unit < 9; ++unit) glBindSampler(unit, 0);
+        for (GLuint unit = 4; unit < 9; ++unit)
+          glBindSampler(unit, 0);
       });
-  bb.add<HdrData>(HdrData{d.hdr, true});
+  return d.hdr;
 }
 
 } // namespace terranaut::passes

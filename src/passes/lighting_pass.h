@@ -26,9 +26,15 @@ public:
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;
 
-  // Reads GBufferData, ShadowData, AoData, IblData if published (else ibl()), and HdrData when a sky
-  // pass published one; publishes HdrData.
-  void addToGraph(rg::RenderGraph& graph, glm::ivec2 size, glm::vec3 skyColor);
+  // The maps setIbl() named, or the constant fallbacks, as graph imports (no sky feature).
+  IblData importIbl(rg::RenderGraph& graph) const;
+  struct Params {
+    bool writeSky = true; // false when a sky pass already wrote the depth == 0 pixels of hdr
+    glm::vec3 skyColor{0.0f};
+  };
+  // Lights every geometry pixel of hdr (image store) from the G-buffer, shadows, AO and IBL.
+  rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& gbuffer,
+                        const ShadowData& shadow, const AoData& ao, const IblData& ibl, Params params);
 
 private:
   gl::Program program_;

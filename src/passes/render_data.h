@@ -1,5 +1,5 @@
-// Blackboard entries of the frame graph: how one pass finds another's results without knowing who
-// made them (GTAO publishes AoData, the sky publishes HdrData/SkyData, lighting reads both...).
+// The handle bundles the frame's passes hand each other (Renderer::buildFrame chains them in the
+// open), and FrameResources, everything one frame produced.
 #pragma once
 #include "passes/frame_inputs.h"
 #include "render_graph/types.h"
@@ -21,25 +21,19 @@ struct ShadowData {
   rg::TextureHandle cascades;
 };
 
-// Ambient occlusion, R channel, render size (or 1x1 white until GTAO lands: sample with uv, not texel).
+// Ambient occlusion, R channel, render size (or 1x1 white without GTAO: sample with uv, not texel).
 struct AoData {
   rg::TextureHandle ao;
 };
 
-// The HDR scene colour (GL_RGBA16F, render size). A sky pass that runs before lighting publishes it
-// with the sky already written and sets skyWritten; lighting then leaves depth==0 pixels alone.
+// The HDR scene colour (GL_RGBA16F, render size) on the blackboard, for the cloud passes, which still
+// look their inputs up there (PlanetClouds::addToGraph); every other pass takes handles.
 struct HdrData {
   rg::TextureHandle hdr;
-  bool skyWritten = false;
+  bool skyWritten = false; // unused by the frame; kept for the cloud tests
 };
 
-// The sky pass's own output for the `sky` debug view (optional).
-struct SkyData {
-  rg::TextureHandle sky;
-};
-
-// IBL maps as graph handles (e.g. DynamicSky::addBakePass / import in a PreLighting hook). When
-// absent, the lighting imports DeferredLightingPass::ibl() (or its constant fallbacks) itself.
+// IBL maps as graph handles (DynamicSky::addBakePass / import, or DeferredLightingPass::importIbl).
 // irradiance holds E(n)/pi; prefiltered has prefilteredMips roughness levels.
 struct IblData {
   rg::TextureHandle irradiance, prefiltered, brdfLut;
@@ -53,16 +47,16 @@ struct ExposureData {
   rg::BufferHandle histogram;
 };
 
-// Buffers a drawer reads while drawing, imported into the graph by the renderer each frame so the
-// G-buffer and shadow passes can declare them (vertex pull + indirect) and a compute pass that
-// fills them (the planet's march) orders before the draws. A hook that writes one must store the
-// renamed handle back into its entry.
+// Buffers a drawer reads while drawing, imported into the graph each frame so the G-buffer and shadow
+// passes can declare them (vertex pull + indirect) and the drawer's own GPU update (the planet's
+// march, the astronaut's skinning) orders before the draws.
+struct DrawerBufferHandles {
+  GeometryDrawer* drawer = nullptr;
+  rg::BufferHandle vertices; // invalid when the drawer declared none
+  rg::BufferHandle indirect;
+};
 struct GeometryBufferHandles {
-  struct Entry {
-    GeometryDrawer* drawer = nullptr;
-    rg::BufferHandle vertices; // invalid when the drawer declared none
-    rg::BufferHandle indirect;
-  };
+  using Entry = DrawerBufferHandles;
   std::vector<Entry> entries;
   Entry* find(const GeometryDrawer* d) {
     for (Entry& e : entries)
@@ -71,9 +65,18 @@ struct GeometryBufferHandles {
   }
 };
 
-// The final RGBA8 (sRGB-encoded) image the app presents.
-struct OutputData {
-  rg::TextureHandle output;
+// Every handle the frame function (Renderer::buildFrame) produced, in the order it produced them.
+struct FrameResources {
+  GeometryBufferHandles geometry; // after the drawers' GPU updates
+  ShadowData shadow;
+  GBufferData gbuffer;
+  AoData ao;
+  IblData ibl;
+  rg::TextureHandle hdrLit; // HDR after sky + lighting: what the exposure meters
+  ExposureData exposure;
+  rg::TextureHandle hdrScene; // after gizmo, aerial perspective and clouds: TAA's input
+  rg::TextureHandle hdr;      // after TAA and bloom: the composite's input
+  rg::TextureHandle output;   // RGBA8 sRGB-encoded, imported, presented
 };
 
 } // namespace terranaut::passes

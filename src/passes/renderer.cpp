@@ -1,7 +1,10 @@
-// Renderer: per-frame uniforms, the frame graph's pass order, and the persistent GL objects.
+// Renderer: the feature passes, per-frame uniforms, the frame's graph life cycle and the persistent GL
+// objects. The frame itself is Renderer::buildFrame in frame.cpp.
 #include "passes/renderer.h"
 
 #include "gl/caps.h"
+#include "passes/atmosphere.h"
+#include "passes/dynamic_sky.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -41,6 +44,27 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader, options.shadowPcfSide), exposure_(loader),
       gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
+  auto progress = [&](float p, const char* label) {
+    if (options.progress)
+      options.progress(p, label);
+  };
+  const FrameFeatures& f = options.features;
+  if (f.sky) {
+    progress(0.55f, "Computing the atmosphere");
+    atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality);
+    atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight);
+    sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure, options.skyQuality);
+  }
+  if (f.clouds) {
+    progress(0.7f, "Growing clouds");
+    clouds_ = std::make_unique<PlanetClouds>(loader, options.clouds);
+  }
+  if (f.gtao)
+    gtao_ = std::make_unique<Gtao>(loader, options.gtao);
+  if (f.taa)
+    taa_ = std::make_unique<Taa>(loader, options.taa);
+  if (f.bloom)
+    bloom_ = std::make_unique<Bloom>(loader, options.bloom);
 }
 
 Renderer::~Renderer() = default;
@@ -51,19 +75,27 @@ void Renderer::resize(glm::ivec2 size) {
   output_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output");
 }
 
-void Renderer::addGeometry(GeometryDrawer* drawer, GeometryBuffersFn buffers) {
-  drawers_.push_back({drawer, std::move(buffers)});
+void Renderer::addGeometry(GeometryDrawer* drawer) {
+  drawers_.push_back(drawer);
 }
 
 void Renderer::removeGeometry(GeometryDrawer* drawer) {
-  std::erase_if(drawers_, [drawer](const DrawerEntry& e) { return e.drawer == drawer; });
+  std::erase(drawers_, drawer);
 }
 
-void Renderer::addHook(HookStage stage, GraphHook hook) { hooks_.emplace_back(stage, std::move(hook)); }
-
-void Renderer::runHooks(HookStage stage, rg::RenderGraph& graph, const FrameInputs& in) {
-  for (auto& [s, hook] : hooks_)
-    if (s == stage) hook(graph, in);
+GeometryBufferHandles Renderer::importGeometry(rg::RenderGraph& graph) const {
+  GeometryBufferHandles geo;
+  for (GeometryDrawer* d : drawers_) {
+    DrawerBufferHandles h{d, {}, {}};
+    const GeometryBuffers b = d->buffers();
+    const std::string n = d->name();
+    if (b.vertices)
+      h.vertices = graph.importBuffer(n + ".vertices", {b.vertexBytes}, b.vertices);
+    if (b.indirect)
+      h.indirect = graph.importBuffer(n + ".indirect", {b.indirectBytes}, b.indirect);
+    geo.entries.push_back(h);
+  }
+  return geo;
 }
 
 void Renderer::updateUniforms(const FrameInputs& in) {
@@ -114,50 +146,10 @@ void Renderer::render(const FrameInputs& in) {
 
   lastGraph_.reset(); // release last frame's graph before the pool hands its objects out again
   auto graph = std::make_unique<rg::RenderGraph>(runtime_);
-  rg::Blackboard& bb = graph->blackboard();
-
-  std::vector<GeometryDrawer*> drawers;
-  GeometryBufferHandles& geo = bb.add<GeometryBufferHandles>();
-  for (const DrawerEntry& e : drawers_) {
-    drawers.push_back(e.drawer);
-    GeometryBufferHandles::Entry h{e.drawer, {}, {}};
-    if (e.buffers) {
-      const GeometryBuffers b = e.buffers();
-      const std::string n = e.drawer->name();
-      if (b.vertices) h.vertices = graph->importBuffer(n + ".vertices", {b.vertexBytes}, b.vertices);
-      if (b.indirect) h.indirect = graph->importBuffer(n + ".indirect", {b.indirectBytes}, b.indirect);
-    }
-    geo.entries.push_back(h);
-  }
-
-  runHooks(HookStage::PreGeometry, *graph, in);
-  shadow_.addToGraph(*graph, cascades_, drawers, options_.cascades.count);
-  gbuffer_.addToGraph(*graph, size_, drawers, viewUbo_.id());
-  runHooks(HookStage::PostGBuffer, *graph, in);
-  if (!bb.has<AoData>())
-    bb.add<AoData>(AoData{graph->importTexture("ao.white", whiteAo_.desc(), whiteAo_.id())});
-  runHooks(HookStage::PreLighting, *graph, in);
-  lighting_.addToGraph(*graph, size_, options_.skyColor);
-
-  ExposureSettings es;
-  es.autoExposure = in.autoExposure;
-  es.fixedExposure = in.fixedExposure;
-  es.dt = in.dt;
-  es.metering = options_.metering;
-  exposure_.addToGraph(*graph, es);
-
-  gizmo_.addToGraph(*graph, in.brush, viewUbo_.id());
-  runHooks(HookStage::PostLighting, *graph, in);
-  runHooks(HookStage::PostProcess, *graph, in);
-
-  const rg::TextureHandle out = graph->importTexture("output", output_.desc(), output_.id());
-  composite_.addToGraph(*graph, in.view, out, options_.skyColor, options_.litViewExposure);
-
-  graph->compile();
+  const FrameResources frame = buildFrame(*graph, in);
+  if (readback_)
+    readback_(*graph, frame);
   graph->execute();
-  // The app samples, blits or reads the output next, and tests read the exposure SSBO.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                  GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   lastGraph_ = std::move(graph);
 }
 
@@ -171,7 +163,8 @@ std::vector<std::string> Renderer::lastExecutionOrder() const {
 
 std::uint64_t Renderer::triangleCount() const {
   std::uint64_t n = 0;
-  for (const DrawerEntry& e : drawers_) n += e.drawer->triangleCount();
+  for (const GeometryDrawer* d : drawers_)
+    n += d->triangleCount();
   return n;
 }
 

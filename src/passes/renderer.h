@@ -1,17 +1,23 @@
-// Renderer: builds, compiles and executes the whole frame graph from a FrameInputs each frame:
-// [hooks: PreGeometry] -> Shadow.cascade0..3 -> GBuffer -> [PostGBuffer: GTAO] -> [PreLighting: sky]
-// -> DeferredLighting -> Exposure.histogram/adapt -> BrushGizmo -> [PostLighting: clouds]
-// -> [PostProcess: TAA, bloom] -> Composite | DebugView. Later passes plug in through hooks.
+// Renderer: owns every pass object and the persistent GL state of the frame, and builds the whole
+// frame graph in one function, buildFrame() (frame.cpp), from a FrameInputs. Optional stages (sky,
+// GTAO, clouds, TAA, bloom) are features chosen at construction; the data flow is described in
+// docs/architecture.md.
 #pragma once
 #include "gl/buffer.h"
 #include "gl/shader_loader.h"
 #include "gl/texture.h"
+#include "passes/atmosphere.h"
+#include "passes/bloom.h"
 #include "passes/cascades.h"
+#include "passes/clouds.h"
 #include "passes/composite_pass.h"
+#include "passes/dynamic_sky.h"
 #include "passes/exposure_pass.h"
 #include "passes/geometry_passes.h"
 #include "passes/gizmo_pass.h"
+#include "passes/gtao.h"
 #include "passes/lighting_pass.h"
+#include "passes/taa.h"
 #include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
 
@@ -22,18 +28,17 @@
 
 namespace terranaut::passes {
 
-// GL buffers a drawer pulls from; imported each frame so passes can declare them (0 = none).
-struct GeometryBuffers {
-  GLuint vertices = 0;
-  std::size_t vertexBytes = 0;
-  GLuint indirect = 0;
-  std::size_t indirectBytes = 0;
-};
-using GeometryBuffersFn = std::function<GeometryBuffers()>; // asked every frame (buffers may grow)
+class Atmosphere;
+class DynamicSky;
 
-enum class HookStage { PreGeometry, PostGBuffer, PreLighting, PostLighting, PostProcess };
-// A hook adds passes; it finds inputs and publishes results on graph.blackboard() (render_data.h).
-using GraphHook = std::function<void(rg::RenderGraph&, const FrameInputs&)>;
+// Optional stages of the frame; a stage that is off has no pass object at all.
+struct FrameFeatures {
+  bool sky = false;    // atmosphere sky + aerial perspective + DynamicSky IBL (planet mode)
+  bool gtao = false;   // else AO is a 1x1 white texture
+  bool clouds = false; // FrameInputs::clouds still turns it off per frame (--noclouds)
+  bool taa = false;    // FrameInputs::taa still turns it off per frame (--notaa)
+  bool bloom = false;
+};
 
 struct RendererOptions {
   int shadowResolution = 1024;   // 2048 on the NVIDIA target
@@ -43,9 +48,24 @@ struct RendererOptions {
   float litViewExposure = 1.0f;  // --view lit: HDR x this, no tonemap
   MeteringParams metering;
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
-  bool jitter = false;           // TAA sub-pixel jitter in the projection (off until TAA lands)
-  int shadowPcfSide = 4;         // PCF kernel side (quality presets: 2 on low)
+  bool jitter = false; // TAA sub-pixel jitter in the projection (only with features.taa)
+  int shadowPcfSide = 4; // PCF kernel side (quality presets: 2 on low)
+  FrameFeatures features;
+  // Per-feature settings, used when the feature is on.
+  float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
+  float atmosphereHeight = 12.0f;
+  float skyBakeExposure = 0.7f; // DynamicSky panorama exposure
+  AtmosphereQuality atmosphereQuality;
+  DynamicSkyQuality skyQuality;
+  GtaoSettings gtao;
+  CloudSettings clouds;
+  TaaSettings taa;
+  BloomSettings bloom;
+  std::function<void(float, const char*)> progress; // start-up steps for the splash (optional)
 };
+
+// Tests and tools: adds passes that read the frame's results (readbacks) before the graph runs.
+using FrameReadback = std::function<void(rg::RenderGraph&, const FrameResources&)>;
 
 class Renderer {
 public:
@@ -56,13 +76,17 @@ public:
 
   void resize(glm::ivec2 size);
   glm::ivec2 size() const { return size_; }
-  // Drawers must outlive the renderer or be removed first.
-  void addGeometry(GeometryDrawer* drawer, GeometryBuffersFn buffers = {});
+  // Drawers must outlive the renderer or be removed first. Each draws in the G-buffer and shadow
+  // passes and may add its own GPU update (march, skinning) at the start of the frame.
+  void addGeometry(GeometryDrawer* drawer);
   void removeGeometry(GeometryDrawer* drawer);
-  void addHook(HookStage stage, GraphHook hook);
   void setIbl(const IblTextures& ibl) { lighting_.setIbl(ibl); }
 
   void render(const FrameInputs& in);
+  // Tests: read-only passes added to every later frame after buildFrame (nothing = none).
+  void setReadback(FrameReadback readback) { readback_ = std::move(readback); }
+  // The whole frame, march to present, in order (frame.cpp). render() calls it on a fresh graph.
+  FrameResources buildFrame(rg::RenderGraph& graph, const FrameInputs& in);
   GLuint outputTexture() const { return output_.id(); } // RGBA8, sRGB-encoded, last render size
 
   const rg::PassStatsTable& stats() const { return runtime_.stats(); }
@@ -79,14 +103,20 @@ public:
   const std::array<Cascade, kCascadeCount>& cascades() const { return cascades_; }
   const ViewUniforms& viewUniforms() const { return view_; }
   RendererOptions& options() { return options_; }
+  // Feature passes (nullptr when the feature is off), for their settings and state.
+  Taa* taa() { return taa_.get(); }
+  Gtao* gtao() { return gtao_.get(); }
+  Bloom* bloom() { return bloom_.get(); }
+  PlanetClouds* clouds() { return clouds_.get(); }
+  Atmosphere* atmosphere() { return atmosphere_.get(); }
+  DynamicSky* dynamicSky() { return sky_.get(); }
 
 private:
-  struct DrawerEntry {
-    GeometryDrawer* drawer;
-    GeometryBuffersFn buffers;
-  };
   void updateUniforms(const FrameInputs& in);
-  void runHooks(HookStage stage, rg::RenderGraph& graph, const FrameInputs& in);
+  GeometryBufferHandles importGeometry(rg::RenderGraph& graph) const;
+  IblData skyIbl(rg::RenderGraph& graph, const FrameInputs& in);
+  rg::TextureHandle addClouds(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& gbuffer,
+                              const FrameInputs& in);
 
   RendererOptions options_;
   glm::ivec2 size_;
@@ -100,8 +130,14 @@ private:
   AutoExposurePass exposure_;
   BrushGizmoPass gizmo_;
   CompositePass composite_;
-  std::vector<DrawerEntry> drawers_;
-  std::vector<std::pair<HookStage, GraphHook>> hooks_;
+  std::unique_ptr<Atmosphere> atmosphere_;
+  std::unique_ptr<DynamicSky> sky_;
+  std::unique_ptr<Gtao> gtao_;
+  std::unique_ptr<PlanetClouds> clouds_;
+  std::unique_ptr<Taa> taa_;
+  std::unique_ptr<Bloom> bloom_;
+  std::vector<GeometryDrawer*> drawers_;
+  FrameReadback readback_;
   std::unique_ptr<rg::RenderGraph> lastGraph_;
   ViewUniforms view_{};
   std::array<Cascade, kCascadeCount> cascades_{};

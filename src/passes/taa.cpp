@@ -7,11 +7,13 @@ Taa::Taa(const gl::ShaderLoader& loader, TaaSettings settings)
     : settings_(settings), resolve_(gl::Program::compute(loader, "post/taa.comp.glsl")),
       linear_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "taa.linear") {}
 
-void Taa::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size) {
+rg::TextureHandle Taa::add(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& g,
+                           const FrameInputs& in) {
   if (!in.taa) {
     historyValid_ = false; // re-enabling must not resurrect a stale image
-    return;
+    return hdr;
   }
+  const glm::ivec2 size{graph.desc(hdr).width, graph.desc(hdr).height};
   if (size != size_) {
     const rg::TextureDesc desc{GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1};
     history_[0] = gl::Texture(desc, "taa.history0");
@@ -20,9 +22,6 @@ void Taa::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 s
     historyValid_ = false;
   }
   const int readIndex = 1 - write_;
-  rg::Blackboard& bb = graph.blackboard();
-  const HdrData hdrIn = bb.get<HdrData>();
-  const GBufferData& g = bb.get<GBufferData>();
   const rg::TextureDesc& desc = history_[0].desc();
 
   struct Data {
@@ -31,11 +30,10 @@ void Taa::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 s
   const Data& d = graph.addPass<Data>(
       "TAA",
       [&](rg::PassBuilder& b, Data& data) {
-        data.current = b.read(hdrIn.hdr, rg::Usage::Sampled);
-        // Last frame's image stores into it may not be visible to texture fetches yet.
-        data.history = b.read(graph.importTexture("taa.historyIn", desc, history_[readIndex].id(),
-                                                  rg::ImportOptions{true}),
-                              rg::Usage::Sampled);
+        data.current = b.read(hdr, rg::Usage::Sampled);
+        // Last frame's image stores into it: the graph carried them and barriers the fetch.
+        data.history =
+            b.read(graph.importTexture("taa.historyIn", desc, history_[readIndex].id()), rg::Usage::Sampled);
         data.motion = b.read(g.motion, rg::Usage::Sampled);
         data.depth = b.read(g.depth, rg::Usage::Sampled);
         data.out = b.write(graph.importTexture("taa.historyOut", desc, history_[write_].id()),
@@ -56,9 +54,9 @@ void Taa::addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 s
         resolve_.dispatchCovering(res.desc(data.out).width, res.desc(data.out).height);
         glBindSampler(1, 0);
       });
-  bb.add<HdrData>(HdrData{d.out, hdrIn.skyWritten});
   write_ = readIndex;
   historyValid_ = true;
+  return d.out;
 }
 
 } // namespace terranaut::passes

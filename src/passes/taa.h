@@ -1,6 +1,6 @@
-// Taa: temporal anti-aliasing as a PostProcess hook. Reprojects a persistent RGBA16F history pair
-// (ping-pong, imported into the graph) with the G-buffer motion, clips it to the current frame's
-// YCoCg variance box and blends; the resolved history is published as the new HdrData.
+// Taa: temporal anti-aliasing after the scene is complete. Reprojects a persistent RGBA16F history
+// pair (ping-pong, imported into the graph) with the G-buffer motion, clips it to the current frame's
+// YCoCg variance box and blends; the resolved history is the new HDR.
 #pragma once
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -19,10 +19,11 @@ struct TaaSettings {
 class Taa {
 public:
   explicit Taa(const gl::ShaderLoader& loader, TaaSettings settings = {});
-  // PostProcess: reads HdrData + GBufferData motion/depth; publishes the resolved HdrData, which IS
-  // next frame's history: later passes must write a new texture, never into it in place.
-  // Passes through (adds nothing) when in.taa is false, and drops the history then.
-  void addToGraph(rg::RenderGraph& graph, const FrameInputs& in, glm::ivec2 size);
+  // Resolves hdr with the G-buffer motion/depth; returns the resolved image, which IS next frame's
+  // history: later passes must write a new texture, never into it in place.
+  // Returns hdr unchanged (adds nothing) when in.taa is false, and drops the history then.
+  rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& gbuffer,
+                        const FrameInputs& in);
   void reset() { historyValid_ = false; } // camera cut / teleport: next frame starts from current
   bool historyValid() const { return historyValid_; }
   TaaSettings& settings() { return settings_; }

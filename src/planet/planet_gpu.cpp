@@ -175,6 +175,14 @@ bool PlanetGpu::growPool(std::uint64_t vertices) {
   return true;
 }
 
+void PlanetGpu::addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
+  // addMarchPass finds its buffers in a GeometryBufferHandles on the blackboard; hand it ours.
+  auto& geo = graph.blackboard().add<passes::GeometryBufferHandles>();
+  geo.entries = {handles};
+  addMarchPass(graph);
+  handles = geo.entries.front();
+}
+
 void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
   namespace rg = render_graph;
   if (jobs_.empty())

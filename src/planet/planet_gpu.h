@@ -67,7 +67,9 @@ public:
   const UploadStats& lastUpload() const { return lastUpload_; }
   const RemeshStats& lastRemesh() const { return lastRemesh_; }
 
-  passes::GeometryBuffers buffers() const;
+  passes::GeometryBuffers buffers() const override;
+  // The march passes as the drawer's GPU update in the renderer's frame (addMarchPass on `handles`).
+  void addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) override;
 
   // passes::GeometryDrawer
   const char* name() const override { return "Planet"; }

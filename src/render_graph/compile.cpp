@@ -3,12 +3,17 @@
 #include "render_graph/barriers.h"
 #include "render_graph/render_graph.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <functional>
 #include <queue>
 
 namespace terranaut::render_graph {
+
+namespace {
+constexpr std::size_t kMaxTrackedMips = 16; // levels beyond share the last level's hazard state
+} // namespace
 
 void RenderGraph::compile() {
   if (compiled_) return;
@@ -134,30 +139,76 @@ void RenderGraph::assignLifetimesAndMemory() {
   pool.collect();
 }
 
-// Simulates the frame in order. Per resource: position of the last shader store (incoherent write)
-// and of the last access; per barrier bit: the position it was last issued at. A bit is needed when
-// the table (barriers.cpp) asks for it and it was not issued after the hazard. glMemoryBarrier is
-// global, so one issue covers every resource, and each pass gets the union of what it still needs.
+// Simulates the frame in order. Per resource and mip level: position of the last shader store
+// (incoherent write) and of the last access; per barrier bit: the position it was last issued at. A
+// bit is needed when the table (barriers.cpp) asks for it and it was not issued after the hazard.
+// glMemoryBarrier is global, so one issue covers every resource, and each pass gets the union of what
+// it still needs. Imported objects start from the hazards the runtime carried from earlier graphs
+// (position kCarried, with the bits issued since), and leave theirs in carryOut_ for execute().
 void RenderGraph::deriveBarriers() {
-  constexpr int kNever = -2;   // no access this frame (earlier frames' work is finished)
-  constexpr int kPending = -1; // written before the frame without a barrier (ImportOptions)
+  constexpr int kNever = -2;   // no such access this frame or carried from an earlier one
+  constexpr int kCarried = -1; // the access happened in an earlier executed graph
   struct State {
     int storePos = kNever;
     int accessPos = kNever;
+    GLbitfield storeCovered = 0;  // bits issued after a carried store, before this graph
+    GLbitfield accessCovered = 0; // same for a carried access
   };
-  std::vector<State> state(resources_.size());
+  auto mipsOf = [](const ResourceNode& r) {
+    return r.kind == ResourceKind::Texture
+               ? std::clamp<std::size_t>(std::size_t(r.texture.levels), 1, kMaxTrackedMips)
+               : std::size_t(1);
+  };
+
+  // One state per physical object: two imports of the same GL name share the first one's state.
+  std::vector<std::size_t> canon(resources_.size());
+  for (std::size_t ri = 0; ri < resources_.size(); ++ri) {
+    canon[ri] = ri;
+    if (!resources_[ri].imported)
+      continue;
+    for (std::size_t o = 0; o < ri; ++o)
+      if (resources_[o].imported && resources_[o].kind == resources_[ri].kind &&
+          resources_[o].physicalId == resources_[ri].physicalId) {
+        canon[ri] = o;
+        break;
+      }
+  }
+  std::vector<std::vector<State>> state(resources_.size());
   std::vector<char> started(resources_.size(), 0);
+  for (std::size_t ri = 0; ri < resources_.size(); ++ri) {
+    const ResourceNode& r = resources_[ri];
+    state[ri].resize(mipsOf(r));
+    if (!r.imported || canon[ri] != ri)
+      continue;
+    started[ri] = 1;
+    if (const std::vector<CarriedHazard>* c = runtime_.carried(r.kind, r.physicalId)) {
+      for (std::size_t m = 0; m < state[ri].size() && m < c->size(); ++m) {
+        const CarriedHazard& h = (*c)[m];
+        State& st = state[ri][m];
+        if (h.store)
+          st.storePos = kCarried, st.storeCovered = h.storeCovered;
+        if (h.access)
+          st.accessPos = kCarried, st.accessCovered = h.accessCovered;
+      }
+    }
+  }
   std::array<int, 32> lastIssued;
   lastIssued.fill(-1);
-
-  auto uncovered = [&](GLbitfield bits, int hazardPos) {
+  auto uncovered = [&](GLbitfield bits, int hazardPos, GLbitfield covered) {
     GLbitfield need = 0;
-    while (bits) {
+    for (bits &= ~covered; bits; bits &= bits - 1) {
       const int b = std::countr_zero(bits);
-      bits &= bits - 1;
-      if (lastIssued[static_cast<std::size_t>(b)] <= hazardPos) need |= GLbitfield(1u << b);
+      if (lastIssued[static_cast<std::size_t>(b)] <= hazardPos)
+        need |= GLbitfield(1u << b);
     }
     return need;
+  };
+  auto mipRange = [&](std::size_t ri, Subresource mips) {
+    const std::size_t n = state[ri].size();
+    const std::size_t first = std::min<std::size_t>(mips.baseMip, n - 1);
+    const std::size_t count =
+        mips.mipCount == Subresource::kAll ? n : std::max<std::size_t>(mips.mipCount, 1);
+    return std::pair{first, std::min(n, first + count)};
   };
 
   for (PassNode& p : passes_) p.barriers = 0;
@@ -165,28 +216,70 @@ void RenderGraph::deriveBarriers() {
     PassNode& p = passes_[static_cast<std::size_t>(order_[pos])];
     GLbitfield bits = 0;
     for (const Access& a : p.accesses) {
-      const std::uint32_t ri = versions_[a.version].resource;
+      const std::size_t ri = canon[versions_[a.version].resource];
+      const ResourceNode& r = resources_[ri];
       if (!started[ri]) {
         started[ri] = 1;
-        const ResourceNode& r = resources_[ri];
         if (r.aliasOf >= 0) state[ri] = state[static_cast<std::size_t>(r.aliasOf)];
-        if (r.imported && r.pendingShaderWrite) state[ri] = {kPending, kPending};
+        state[ri].resize(mipsOf(r));
       }
-      const State& s = state[ri];
-      const bool texture = resources_[ri].kind == ResourceKind::Texture;
-      if (s.storePos != kNever)
-        bits |= uncovered(barrierBits(texture ? Usage::StorageWrite : Usage::SsboWrite, a.usage), s.storePos);
-      if (isIncoherentWrite(a.usage) && s.accessPos != kNever)
-        bits |= uncovered(texture ? GL_SHADER_IMAGE_ACCESS_BARRIER_BIT : GL_SHADER_STORAGE_BARRIER_BIT,
-                          s.accessPos);
+      const bool texture = r.kind == ResourceKind::Texture;
+      const auto [m0, m1] = mipRange(ri, a.mips);
+      for (std::size_t m = m0; m < m1; ++m) {
+        const State& s = state[ri][m];
+        if (s.storePos != kNever)
+          bits |= uncovered(barrierBits(texture ? Usage::StorageWrite : Usage::SsboWrite, a.usage, r.kind),
+                            s.storePos, s.storeCovered);
+        if (isIncoherentWrite(a.usage) && s.accessPos != kNever)
+          bits |= uncovered(texture ? GL_SHADER_IMAGE_ACCESS_BARRIER_BIT : GL_SHADER_STORAGE_BARRIER_BIT,
+                            s.accessPos, s.accessCovered);
+      }
     }
     p.barriers = bits;
     for (GLbitfield b = bits; b; b &= b - 1) lastIssued[static_cast<std::size_t>(std::countr_zero(b))] = int(pos);
     for (const Access& a : p.accesses) {
-      State& s = state[versions_[a.version].resource];
-      s.accessPos = static_cast<int>(pos);
-      if (isIncoherentWrite(a.usage)) s.storePos = static_cast<int>(pos);
+      const std::size_t ri = canon[versions_[a.version].resource];
+      const auto [m0, m1] = mipRange(ri, a.mips);
+      for (std::size_t m = m0; m < m1; ++m) {
+        State& s = state[ri][m];
+        s.accessPos = static_cast<int>(pos);
+        s.accessCovered = 0;
+        if (isIncoherentWrite(a.usage)) {
+          s.storePos = static_cast<int>(pos);
+          s.storeCovered = 0;
+        }
+      }
     }
+  }
+
+  // What each imported object still has outstanding at the end of this graph.
+  auto issuedAfter = [&](int pos) {
+    GLbitfield bits = 0;
+    for (std::size_t b = 0; b < lastIssued.size(); ++b)
+      if (lastIssued[b] > pos)
+        bits |= GLbitfield(1u << b);
+    return bits;
+  };
+  carryOut_.clear();
+  for (std::size_t ri = 0; ri < resources_.size(); ++ri) {
+    const ResourceNode& r = resources_[ri];
+    if (!r.imported || canon[ri] != ri)
+      continue;
+    std::vector<CarriedHazard> hazards(state[ri].size());
+    bool any = false;
+    for (std::size_t m = 0; m < hazards.size(); ++m) {
+      const State& s = state[ri][m];
+      CarriedHazard& h = hazards[m];
+      h.store = s.storePos != kNever;
+      h.access = s.accessPos != kNever;
+      if (h.store)
+        h.storeCovered = s.storeCovered | issuedAfter(s.storePos);
+      if (h.access)
+        h.accessCovered = s.accessCovered | issuedAfter(s.accessPos);
+      any |= h.store || h.access;
+    }
+    if (any)
+      carryOut_.push_back({r.kind, r.physicalId, std::move(hazards)});
   }
 }
 

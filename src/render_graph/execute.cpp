@@ -1,4 +1,5 @@
-// RenderGraph::execute(): barriers, debug group, CPU and GPU timing around each surviving pass.
+// RenderGraph::execute(): barriers, debug group, CPU and GPU timing around each surviving pass, then
+// the imported objects' outstanding hazards handed to the runtime for the next graph.
 #include "render_graph/render_graph.h"
 
 #include <chrono>
@@ -56,6 +57,10 @@ void RenderGraph::execute() {
   const Clock::time_point frameEnd = Clock::now();
   stats.recordCpu(frameStats, msBetween(frameStart, frameEnd));
   if (mode == TimingMode::FinishCpu) stats.recordGpu(frameStats, msBetween(frameStart, frameEnd));
+  // Only now did the accesses happen: the next graph importing these objects starts from them.
+  for (Carry& c : carryOut_)
+    runtime_.carry(c.kind, c.id, std::move(c.hazards));
+  carryOut_.clear();
   runtime_.countFrame();
 }
 

@@ -5,6 +5,7 @@
 #include "gl/objects.h"
 #include "gl/texture.h"
 #include "render_graph/backend.h"
+#include "render_graph/render_graph.h"
 
 #include <unordered_map>
 
@@ -37,6 +38,26 @@ private:
   std::unordered_map<std::uint32_t, gl::Texture> textures_;
   std::unordered_map<std::uint32_t, gl::Buffer> buffers_;
   std::unordered_map<std::uint32_t, gl::Query> queries_;
+};
+
+// One-off GPU work outside the frame (start-up bakes, benchmarks, tests) through a graph of its own,
+// so its barriers are derived like the frame's. The frame's runtime does not see what it touched, so
+// run() ends with a full barrier: everything it wrote is visible to whatever comes next.
+class ImmediateGraph {
+public:
+  ImmediateGraph() : runtime_(backend_, RuntimeOptions{TimingMode::Off}) {}
+  ImmediateGraph(const ImmediateGraph&) = delete;
+  ImmediateGraph& operator=(const ImmediateGraph&) = delete;
+  template <class Build> void run(Build&& build) {
+    RenderGraph graph(runtime_);
+    build(graph);
+    graph.execute();
+    backend_.memoryBarrier(GL_ALL_BARRIER_BITS);
+  }
+
+private:
+  GlBackend backend_{false};
+  GraphRuntime runtime_;
 };
 
 } // namespace terranaut::render_graph

@@ -1,5 +1,6 @@
 // RenderGraph::dumpGraphviz(): passes as boxes, resource versions as ellipses (imports doubled),
-// edges labelled with usages; culled passes and the resources only they touch are greyed.
+// edges labelled with usages; culled passes and the resources only they touch are greyed. The
+// execution order leads as "// order N: pass" comment lines.
 #include "render_graph/barriers.h"
 #include "render_graph/render_graph.h"
 
@@ -23,6 +24,9 @@ void RenderGraph::dumpGraphviz(std::ostream& out) const {
          "  rankdir=LR;\n"
          "  node [fontname=\"Helvetica\", fontsize=10];\n"
          "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  // The execution order as comments, for tools and tests that check the frame's pass order.
+  for (std::size_t pos = 0; pos < order_.size(); ++pos)
+    out << "  // order " << pos << ": " << passes_[static_cast<std::size_t>(order_[pos])].name << "\n";
   for (std::size_t i = 0; i < passes_.size(); ++i) {
     const PassNode& p = passes_[i];
     out << "  p" << i << " [shape=box, style=\"filled,rounded\", label=\"" << escape(p.name);

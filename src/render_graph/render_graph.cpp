@@ -15,6 +15,17 @@ GraphRuntime::GraphRuntime(Backend& backend, RuntimeOptions options)
     : backend_(backend), pool_(backend, options.poolMaxIdleFrames), timers_(backend, options.timerFrames),
       stats_(options.statsHistory), timing_(options.timing) {}
 
+const std::vector<CarriedHazard>* GraphRuntime::carried(ResourceKind kind, std::uint32_t id) const {
+  auto it = carried_.find(key(kind, id));
+  return it == carried_.end() ? nullptr : &it->second;
+}
+void GraphRuntime::carry(ResourceKind kind, std::uint32_t id, std::vector<CarriedHazard> hazards) {
+  carried_[key(kind, id)] = std::move(hazards);
+}
+void GraphRuntime::forget(ResourceKind kind, std::uint32_t id) {
+  carried_.erase(key(kind, id));
+}
+
 RenderGraph::RenderGraph(GraphRuntime& runtime) : runtime_(runtime), epoch_(gNextEpoch.fetch_add(1)) {
   passes_.reserve(32);
   resources_.reserve(64);
@@ -46,28 +57,65 @@ std::uint32_t RenderGraph::addResource(ResourceNode node) {
   return static_cast<std::uint32_t>(versions_.size() - 1);
 }
 
-TextureHandle RenderGraph::importTexture(std::string_view name, const TextureDesc& desc, std::uint32_t glId,
-                                         ImportOptions options) {
+TextureHandle RenderGraph::importTexture(std::string_view name, const TextureDesc& desc, std::uint32_t glId) {
   ResourceNode r;
   r.name = name;
   r.kind = ResourceKind::Texture;
   r.imported = true;
-  r.pendingShaderWrite = options.pendingShaderWrite;
   r.texture = desc;
   r.physicalId = glId;
   return {addResource(std::move(r)), epoch_};
 }
 
-BufferHandle RenderGraph::importBuffer(std::string_view name, const BufferDesc& desc, std::uint32_t glId,
-                                       ImportOptions options) {
+BufferHandle RenderGraph::importBuffer(std::string_view name, const BufferDesc& desc, std::uint32_t glId) {
   ResourceNode r;
   r.name = name;
   r.kind = ResourceKind::Buffer;
   r.imported = true;
-  r.pendingShaderWrite = options.pendingShaderWrite;
   r.buffer = desc;
   r.physicalId = glId;
   return {addResource(std::move(r)), epoch_};
+}
+
+TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
+  ResourceNode r;
+  r.name = name;
+  r.kind = ResourceKind::Texture;
+  r.texture = desc;
+  return {addResource(std::move(r)), epoch_};
+}
+
+BufferHandle RenderGraph::createBuffer(std::string_view name, const BufferDesc& desc) {
+  ResourceNode r;
+  r.name = name;
+  r.kind = ResourceKind::Buffer;
+  r.buffer = desc;
+  return {addResource(std::move(r)), epoch_};
+}
+
+const RenderGraph::ResourceNode& RenderGraph::resourceOf(std::uint32_t index, std::uint32_t epoch,
+                                                         ResourceKind kind) const {
+  if (epoch != epoch_ || index >= versions_.size() || resources_[versions_[index].resource].kind != kind)
+    throw RenderGraphError(std::string("desc(): unknown ") + kindName(kind) + " handle #" +
+                           std::to_string(index));
+  return resources_[versions_[index].resource];
+}
+const TextureDesc& RenderGraph::desc(TextureHandle h) const {
+  return resourceOf(h.index, h.epoch, ResourceKind::Texture).texture;
+}
+const BufferDesc& RenderGraph::desc(BufferHandle h) const {
+  return resourceOf(h.index, h.epoch, ResourceKind::Buffer).buffer;
+}
+
+void RenderGraph::present(TextureHandle h) {
+  struct Data {};
+  addPass<Data>(
+      "Present",
+      [&](PassBuilder& b, Data&) {
+        b.read(h, Usage::Present);
+        b.sideEffect();
+      },
+      [](const Data&, PassResources&) {});
 }
 
 // Returns the version node index, or -1 after recording why the handle is unusable.
@@ -102,13 +150,13 @@ int RenderGraph::resolve(std::uint32_t index, std::uint32_t epoch, ResourceKind 
 }
 
 std::uint32_t RenderGraph::declareRead(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind,
-                                       Usage u) {
+                                       Usage u, Subresource mips) {
   compiled_ = false;
   int vi = resolve(index, epoch, kind, pass, "read");
   if (vi < 0) return index;
   VersionNode& v = versions_[static_cast<std::size_t>(vi)];
   const ResourceNode& r = resources_[v.resource];
-  if (usageKind(u) != kind || isWrite(u)) {
+  if (!usageFits(u, kind) || isWrite(u)) {
     fail(passLabel(pass) + ": read() of '" + r.name + "' with usage " + std::string(toString(u)) +
          ", which is not a " + kindName(kind) + " read usage");
     return index;
@@ -118,7 +166,7 @@ std::uint32_t RenderGraph::declareRead(int pass, std::uint32_t index, std::uint3
     return index;
   }
   PassNode& p = passes_[static_cast<std::size_t>(pass)];
-  p.accesses.push_back({static_cast<std::uint32_t>(vi), u});
+  p.accesses.push_back({static_cast<std::uint32_t>(vi), u, mips});
   bool known = false;
   for (std::uint32_t d : p.deps) known |= (d == static_cast<std::uint32_t>(vi));
   if (!known) p.deps.push_back(static_cast<std::uint32_t>(vi));
@@ -126,12 +174,12 @@ std::uint32_t RenderGraph::declareRead(int pass, std::uint32_t index, std::uint3
 }
 
 std::uint32_t RenderGraph::declareWrite(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind,
-                                        Usage u) {
+                                        Usage u, Subresource mips) {
   compiled_ = false;
   int vi = resolve(index, epoch, kind, pass, "write");
   if (vi < 0) return TextureHandle::kInvalid;
   const std::uint32_t resource = versions_[static_cast<std::size_t>(vi)].resource;
-  if (usageKind(u) != kind || !isWrite(u)) {
+  if (!usageFits(u, kind) || !isWrite(u)) {
     fail(passLabel(pass) + ": write() of '" + resources_[resource].name + "' with usage " +
          std::string(toString(u)) + ", which is not a " + kindName(kind) + " write usage");
     return TextureHandle::kInvalid;
@@ -150,36 +198,34 @@ std::uint32_t RenderGraph::declareWrite(int pass, std::uint32_t index, std::uint
   nv.version = ++resources_[resource].latestVersion;
   nv.producer = pass;
   const auto ni = static_cast<std::uint32_t>(versions_.size() - 1);
-  p.accesses.push_back({ni, u});
+  p.accesses.push_back({ni, u, mips});
   p.writes.push_back(ni);
   return ni;
 }
 
 TextureHandle PassBuilder::create(std::string_view name, const TextureDesc& desc) {
-  RenderGraph::ResourceNode r;
-  r.name = name;
-  r.kind = ResourceKind::Texture;
-  r.texture = desc;
-  return {graph_.addResource(std::move(r)), graph_.epoch_};
+  return graph_.createTexture(name, desc);
 }
 BufferHandle PassBuilder::create(std::string_view name, const BufferDesc& desc) {
-  RenderGraph::ResourceNode r;
-  r.name = name;
-  r.kind = ResourceKind::Buffer;
-  r.buffer = desc;
-  return {graph_.addResource(std::move(r)), graph_.epoch_};
+  return graph_.createBuffer(name, desc);
 }
-TextureHandle PassBuilder::read(TextureHandle h, Usage usage) {
-  return {graph_.declareRead(pass_, h.index, h.epoch, ResourceKind::Texture, usage), h.epoch};
+TextureHandle PassBuilder::read(TextureHandle h, Usage usage, Subresource mips) {
+  return {graph_.declareRead(pass_, h.index, h.epoch, ResourceKind::Texture, usage, mips), h.epoch};
 }
 BufferHandle PassBuilder::read(BufferHandle h, Usage usage) {
-  return {graph_.declareRead(pass_, h.index, h.epoch, ResourceKind::Buffer, usage), h.epoch};
+  return {graph_.declareRead(pass_, h.index, h.epoch, ResourceKind::Buffer, usage, {}), h.epoch};
 }
-TextureHandle PassBuilder::write(TextureHandle h, Usage usage) {
-  return {graph_.declareWrite(pass_, h.index, h.epoch, ResourceKind::Texture, usage), graph_.epoch_};
+TextureHandle PassBuilder::write(TextureHandle h, Usage usage, Subresource mips) {
+  return {graph_.declareWrite(pass_, h.index, h.epoch, ResourceKind::Texture, usage, mips), graph_.epoch_};
 }
 BufferHandle PassBuilder::write(BufferHandle h, Usage usage) {
-  return {graph_.declareWrite(pass_, h.index, h.epoch, ResourceKind::Buffer, usage), graph_.epoch_};
+  return {graph_.declareWrite(pass_, h.index, h.epoch, ResourceKind::Buffer, usage, {}), graph_.epoch_};
+}
+const TextureDesc& PassBuilder::desc(TextureHandle h) const {
+  return graph_.desc(h);
+}
+const BufferDesc& PassBuilder::desc(BufferHandle h) const {
+  return graph_.desc(h);
 }
 void PassBuilder::sideEffect() { graph_.passes_[static_cast<std::size_t>(pass_)].sideEffect = true; }
 

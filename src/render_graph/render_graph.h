@@ -1,5 +1,7 @@
 // RenderGraph: one frame's passes and virtual resources. Passes declare accesses in setup; compile()
-// orders, culls, assigns lifetimes and pooled textures and derives barriers; execute() runs them.
+// orders, culls, assigns lifetimes and pooled textures and derives barriers; execute() runs them and
+// hands each imported object's outstanding hazards to the GraphRuntime, which seeds them into the
+// next graph that imports the same object, so barriers between frames are derived like any other.
 //
 // Capture rule (as in filament's FrameGraph): the setup lambda runs immediately inside addPass and may
 // capture by reference; the execute lambda is stored until execute() and must capture by value.
@@ -15,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -33,7 +36,19 @@ struct RuntimeOptions {
   std::size_t statsHistory = 512;
 };
 
-// What survives from frame to frame: the backend, the transient pool, the timers and statistics.
+// What one mip level of an imported texture (or an imported buffer) still had outstanding when the
+// last graph that touched it finished: a shader store and/or any access, and the barrier bits
+// issued after each (glMemoryBarrier is global, so a later pass's barrier covers it too).
+struct CarriedHazard {
+  bool store = false;
+  bool access = false;
+  GLbitfield storeCovered = 0;
+  GLbitfield accessCovered = 0;
+  bool operator==(const CarriedHazard&) const = default;
+};
+
+// What survives from frame to frame: the backend, the transient pool, the timers and statistics, and
+// the carried hazards of imported objects (keyed by kind and GL name).
 class GraphRuntime {
 public:
   static constexpr std::string_view kFrameStatsName = "<frame>";
@@ -51,7 +66,17 @@ public:
   std::uint64_t framesExecuted() const { return frames_; }
   void countFrame() { ++frames_; }
 
+  // Per mip level (one entry for buffers); nullptr when no executed graph touched the object.
+  const std::vector<CarriedHazard>* carried(ResourceKind kind, std::uint32_t id) const;
+  void carry(ResourceKind kind, std::uint32_t id, std::vector<CarriedHazard> hazards);
+  // For owners that delete an imported object: its name may come back for an unrelated one.
+  void forget(ResourceKind kind, std::uint32_t id);
+
 private:
+  static std::uint64_t key(ResourceKind kind, std::uint32_t id) {
+    return (static_cast<std::uint64_t>(kind) << 32) | id;
+  }
+  std::unordered_map<std::uint64_t, std::vector<CarriedHazard>> carried_;
   Backend& backend_;
   ResourcePool pool_;
   GpuTimerRing timers_;
@@ -84,10 +109,13 @@ class PassBuilder {
 public:
   TextureHandle create(std::string_view name, const TextureDesc& desc);
   BufferHandle create(std::string_view name, const BufferDesc& desc);
-  TextureHandle read(TextureHandle h, Usage usage);
+  TextureHandle read(TextureHandle h, Usage usage, Subresource mips = {});
   BufferHandle read(BufferHandle h, Usage usage);
-  [[nodiscard]] TextureHandle write(TextureHandle h, Usage usage);
+  // A write of some mips (Subresource::mip(n)) keeps the others' contents and their hazards.
+  [[nodiscard]] TextureHandle write(TextureHandle h, Usage usage, Subresource mips = {});
   [[nodiscard]] BufferHandle write(BufferHandle h, Usage usage);
+  const TextureDesc& desc(TextureHandle h) const;
+  const BufferDesc& desc(BufferHandle h) const;
   void sideEffect(); // keep this pass even if nothing reads its outputs (readbacks, presents)
 
 private:
@@ -116,10 +144,19 @@ public:
     return data;
   }
 
-  TextureHandle importTexture(std::string_view name, const TextureDesc& desc, std::uint32_t glId,
-                              ImportOptions options = {});
-  BufferHandle importBuffer(std::string_view name, const BufferDesc& desc, std::uint32_t glId,
-                            ImportOptions options = {});
+  // An object owned outside the graph. Its hazards from earlier executed graphs are seeded from the
+  // runtime; importing the same GL name twice in one graph tracks both handles as one object.
+  TextureHandle importTexture(std::string_view name, const TextureDesc& desc, std::uint32_t glId);
+  BufferHandle importBuffer(std::string_view name, const BufferDesc& desc, std::uint32_t glId);
+  // A transient the first pass that writes it brings to life (no pass needed just to mint a handle).
+  TextureHandle createTexture(std::string_view name, const TextureDesc& desc);
+  BufferHandle createBuffer(std::string_view name, const BufferDesc& desc);
+  // Descriptor lookups, valid for every live handle (setup code sizes its outputs from its inputs).
+  const TextureDesc& desc(TextureHandle h) const;
+  const BufferDesc& desc(BufferHandle h) const;
+  // The frame's image leaves the graph: a "Present" pass reading it with Usage::Present, so what
+  // outside code does with it next (blit, HUD, readback) sees the last shader stores.
+  void present(TextureHandle h);
   Blackboard& blackboard() { return blackboard_; }
 
   void compile(); // throws RenderGraphError listing every declaration error
@@ -153,6 +190,7 @@ private:
   struct Access {
     std::uint32_t version;
     Usage usage;
+    Subresource mips{};
   };
   struct PassNode {
     std::string name;
@@ -170,7 +208,6 @@ private:
     std::string name;
     ResourceKind kind = ResourceKind::Texture;
     bool imported = false;
-    bool pendingShaderWrite = false;
     TextureDesc texture{};
     BufferDesc buffer{};
     std::uint32_t physicalId = 0;
@@ -191,8 +228,11 @@ private:
   int beginPass(std::string_view name, std::unique_ptr<PassCallback> callback);
   std::uint32_t addResource(ResourceNode node);
   int resolve(std::uint32_t index, std::uint32_t epoch, ResourceKind kind, int pass, std::string_view op);
-  std::uint32_t declareRead(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind, Usage u);
-  std::uint32_t declareWrite(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind, Usage u);
+  std::uint32_t declareRead(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind, Usage u,
+                            Subresource mips);
+  std::uint32_t declareWrite(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind, Usage u,
+                             Subresource mips);
+  const ResourceNode& resourceOf(std::uint32_t index, std::uint32_t epoch, ResourceKind kind) const;
   void fail(std::string message) { errors_.push_back(std::move(message)); }
   const ResourceNode& resourceFor(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind) const;
   const PassNode& passNamed(std::string_view name) const;
@@ -210,6 +250,12 @@ private:
   std::vector<VersionNode> versions_;
   std::vector<int> order_;
   std::vector<std::string> errors_;
+  struct Carry {
+    ResourceKind kind;
+    std::uint32_t id;
+    std::vector<CarriedHazard> hazards;
+  };
+  std::vector<Carry> carryOut_; // computed by deriveBarriers, handed to the runtime by execute()
   Blackboard blackboard_;
   bool compiled_ = false;
 };

@@ -24,22 +24,43 @@ enum class Usage : std::uint8_t {
   Uniform,         // UBO
   IndirectArgs,    // Draw*Indirect / DispatchComputeIndirect command data
   VertexPull,      // SSBO read in a vertex shader (vertex pulling)
+  TransferRead,    // either kind: source of a GL copy (glCopy*SubData, blit, mipmap generation)
+  TransferWrite,   // either kind: destination of a GL copy, clear or upload (glClear*Data, *SubData)
+  HostRead,        // either kind: the CPU reads it back (glGetNamedBufferSubData, glGetTextureImage)
+  Present,         // texture: leaves the frame for code outside the graph (window blit, HUD, screenshot)
 };
-inline constexpr int kUsageCount = 10;
+inline constexpr int kUsageCount = 14;
 
 enum class ResourceKind : std::uint8_t { Texture, Buffer };
 
 constexpr bool isWrite(Usage u) {
   return u == Usage::StorageWrite || u == Usage::ColorAttachment || u == Usage::DepthAttachment ||
-         u == Usage::SsboWrite;
+         u == Usage::SsboWrite || u == Usage::TransferWrite;
 }
 // Writes issued by shaders that bypass GL's implicit ordering; only these need glMemoryBarrier.
 constexpr bool isIncoherentWrite(Usage u) { return u == Usage::StorageWrite || u == Usage::SsboWrite; }
-constexpr ResourceKind usageKind(Usage u) {
-  return (u == Usage::Sampled || u == Usage::StorageRead || u == Usage::StorageWrite ||
-          u == Usage::ColorAttachment || u == Usage::DepthAttachment)
-             ? ResourceKind::Texture
-             : ResourceKind::Buffer;
+// Whether a usage applies to a resource kind (transfers and host reads apply to both).
+constexpr bool usageFits(Usage u, ResourceKind k) {
+  switch (u) {
+  case Usage::Sampled:
+  case Usage::StorageRead:
+  case Usage::StorageWrite:
+  case Usage::ColorAttachment:
+  case Usage::DepthAttachment:
+  case Usage::Present:
+    return k == ResourceKind::Texture;
+  case Usage::SsboRead:
+  case Usage::SsboWrite:
+  case Usage::Uniform:
+  case Usage::IndirectArgs:
+  case Usage::VertexPull:
+    return k == ResourceKind::Buffer;
+  case Usage::TransferRead:
+  case Usage::TransferWrite:
+  case Usage::HostRead:
+    return true;
+  }
+  return false;
 }
 std::string_view toString(Usage u);
 
@@ -73,12 +94,13 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-// Options for resources owned outside the graph.
-struct ImportOptions {
-  // By default the previous frame's writes to an import are considered finished and visible. If the
-  // last write before this frame was an incoherent shader write whose barrier has not been issued,
-  // say so and the first consumer gets the barrier.
-  bool pendingShaderWrite = false;
+// A mip range of a texture, for passes that write one level of a chain while sampling another
+// (bloom, prefiltered cubes). Barriers are derived per level; the default covers every level.
+struct Subresource {
+  static constexpr std::uint8_t kAll = 0xff;
+  std::uint8_t baseMip = 0;
+  std::uint8_t mipCount = kAll;
+  static constexpr Subresource mip(int level) { return {static_cast<std::uint8_t>(level), 1}; }
 };
 
 } // namespace terranaut::render_graph

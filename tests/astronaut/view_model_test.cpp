@@ -69,21 +69,21 @@ INSTANTIATE_TEST_SUITE_P(
                       GoldenCase{"rigged_figure", "tests/data/gltf/RiggedFigure.gltf", "", 0.6f}),
     [](const auto& info) { return std::string(info.param.name); });
 
-// Reads the G-buffer's motion and albedo after the GBuffer pass (a PostGBuffer hook).
+// Reads the G-buffer's motion and albedo of every frame (a read-only pass after the frame).
 struct GBufferProbe {
   std::vector<float> motion;   // rg per pixel
   std::vector<std::uint8_t> albedo;
   void attach(passes::Renderer& r) {
-    r.addHook(passes::HookStage::PostGBuffer, [this](render_graph::RenderGraph& graph, const passes::FrameInputs&) {
+    r.setReadback([this](render_graph::RenderGraph& graph, const passes::FrameResources& frame) {
       struct Data {
         render_graph::TextureHandle motion, albedo;
       };
-      const passes::GBufferData g = *graph.blackboard().tryGet<passes::GBufferData>();
+      const passes::GBufferData g = frame.gbuffer;
       graph.addPass<Data>(
           "Test.readGBuffer",
           [&](render_graph::PassBuilder& b, Data& d) {
-            d.motion = b.read(g.motion, render_graph::Usage::Sampled);
-            d.albedo = b.read(g.albedo, render_graph::Usage::Sampled);
+            d.motion = b.read(g.motion, render_graph::Usage::HostRead);
+            d.albedo = b.read(g.albedo, render_graph::Usage::HostRead);
             b.sideEffect();
           },
           [this](const Data& d, render_graph::PassResources& res) {

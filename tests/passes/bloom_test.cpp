@@ -28,8 +28,7 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
   rg::GraphRuntime runtime(backend, rg::RuntimeOptions{rg::TimingMode::Off});
   passes::Bloom bloom(shaderLoader(), settings);
   rg::RenderGraph graph(runtime);
-  graph.blackboard().add<passes::HdrData>(passes::HdrData{graph.importTexture("hdr", hdr.desc(), hdr.id())});
-  bloom.addToGraph(graph, passes::FrameInputs{}, {kN, kN});
+  const rg::TextureHandle bloomed = bloom.add(graph, graph.importTexture("hdr", hdr.desc(), hdr.id()));
   std::vector<float> out(in.size(), -1.0f);
   struct Data {
     rg::TextureHandle t;
@@ -37,11 +36,10 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
   graph.addPass<Data>(
       "readback",
       [&](rg::PassBuilder& b, Data& d) {
-        d.t = b.read(graph.blackboard().get<passes::HdrData>().hdr, rg::Usage::Sampled);
+        d.t = b.read(bloomed, rg::Usage::HostRead);
         b.sideEffect();
       },
       [dst = out.data(), bytes = out.size() * sizeof(float)](const Data& d, rg::PassResources& res) {
-        glMemoryBarrier(GL_ALL_BARRIER_BITS);
         glGetTextureImage(res.texture(d.t), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), dst);
       });
   graph.execute();
@@ -132,13 +130,9 @@ TEST(Bloom, TaaThenBloomRunBeforeTheComposite) {
   REQUIRE_GL();
   passes::RendererOptions o = LightingScene::makeOptions();
   o.jitter = true;
+  o.features.taa = true;
+  o.features.bloom = true;
   LightingScene s(kSceneSize, o);
-  passes::Taa taa(shaderLoader());
-  passes::Bloom bloom(shaderLoader());
-  s.renderer.addHook(passes::HookStage::PostProcess, [&](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    taa.addToGraph(g, in, s.renderer.size());
-    bloom.addToGraph(g, in, s.renderer.size());
-  });
   s.render();
   s.render();
   const std::vector<std::string> order = s.renderer.lastExecutionOrder();

@@ -197,17 +197,17 @@ TEST(Clouds, SameFrameSameImageAndWindMovesTheClouds) {
   EXPECT_NO_GL_ERRORS();
 }
 
-// Wired into the Renderer as the game does: a PostLighting hook, after the gizmo, before composite;
+// Wired into the Renderer as the game does (the clouds feature): after the gizmo, before composite;
 // the cloud passes change the final image where the camera sees sky and leave no GL errors.
-TEST(Clouds, RunsAsAPostLightingHookOfTheRenderer) {
+TEST(Clouds, RunsInTheRenderersFrame) {
   REQUIRE_GL();
-  testing::LightingScene s;
+  RendererOptions o = testing::LightingScene::makeOptions();
+  o.features.clouds = true;
+  testing::LightingScene s(testing::kSceneSize, o);
   s.inputs.camera.forward = glm::normalize(glm::vec3(0.2f, 0.5f, -1.0f)); // mostly sky
+  s.inputs.clouds = false;
   const app::Image before = s.render();
-  PlanetClouds clouds(testing::shaderLoader());
-  s.renderer.addHook(HookStage::PostLighting, [&](rg::RenderGraph& g, const FrameInputs& in) {
-    clouds.addToGraph(g, in, s.renderer.size());
-  });
+  s.inputs.clouds = true;
   --s.inputs.frame; // same jitter as the cloudless frame
   const app::Image after = s.render();
   const auto order = s.renderer.lastExecutionOrder();

@@ -84,7 +84,7 @@ void expectGpuHistogramEqualsCpu(HistogramImage kind) {
   {
     render_graph::RenderGraph graph(runtime);
     const auto h = graph.importTexture("hdr", hdr.desc(), hdr.id());
-    pass.addToGraph(graph, h, settings);
+    pass.add(graph, h, settings);
     graph.execute();
   }
   const std::vector<std::uint32_t> gpu = pass.readHistogram();

@@ -80,10 +80,10 @@ AoResult runGtao(glm::vec3 cam, glm::vec3 target, std::optional<float> wallZ, fl
   rg::GraphRuntime runtime(backend, rg::RuntimeOptions{rg::TimingMode::Off});
   passes::Gtao gtao(shaderLoader(), settings);
   rg::RenderGraph graph(runtime);
-  passes::GBufferData& g = graph.blackboard().add<passes::GBufferData>();
+  passes::GBufferData g;
   g.depth = graph.importTexture("depth", depthTex.desc(), depthTex.id());
   g.normal = graph.importTexture("normal", normalTex.desc(), normalTex.id());
-  gtao.addToGraph(graph, passes::FrameInputs{}, {kW, kH});
+  const passes::AoData ao = gtao.add(graph, g, passes::FrameInputs{});
   struct Data {
     rg::TextureHandle ao;
   };
@@ -91,11 +91,10 @@ AoResult runGtao(glm::vec3 cam, glm::vec3 target, std::optional<float> wallZ, fl
   graph.addPass<Data>(
       "readback",
       [&](rg::PassBuilder& b, Data& d) {
-        d.ao = b.read(graph.blackboard().get<passes::AoData>().ao, rg::Usage::Sampled);
+        d.ao = b.read(ao.ao, rg::Usage::HostRead);
         b.sideEffect();
       },
       [out = r.ao.data()](const Data& d, rg::PassResources& res) {
-        glMemoryBarrier(GL_ALL_BARRIER_BITS);
         glGetTextureImage(res.texture(d.ao), 0, GL_RED, GL_FLOAT, kW * kH * sizeof(float), out);
       });
   graph.execute();
@@ -165,11 +164,9 @@ TEST(Gtao, LargerRadiusDarkensTheCreaseMore) {
 
 TEST(Gtao, AoDebugViewGolden) {
   REQUIRE_GL();
-  LightingScene s;
-  passes::Gtao gtao(shaderLoader());
-  s.renderer.addHook(passes::HookStage::PostGBuffer, [&](rg::RenderGraph& g, const passes::FrameInputs& in) {
-    gtao.addToGraph(g, in, s.renderer.size());
-  });
+  passes::RendererOptions o = LightingScene::makeOptions();
+  o.features.gtao = true;
+  LightingScene s(kSceneSize, o);
   const app::Image img = s.render(passes::DebugView::Ao);
   const auto order = s.renderer.lastExecutionOrder();
   EXPECT_NE(std::find(order.begin(), order.end(), "GTAO.upsample"), order.end());

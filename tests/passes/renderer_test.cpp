@@ -29,9 +29,10 @@ TEST(Renderer, FramePassOrder) {
   s.inputs.brush.visible = true;
   s.inputs.brush.center = glm::vec3(0.0f, 20.0f, 2.0f);
   s.render();
-  const std::vector<std::string> want = {"Shadow.cascade0", "Shadow.cascade1", "Shadow.cascade2",
-                                         "Shadow.cascade3", "GBuffer",         "DeferredLighting",
-                                         "Exposure.histogram", "Exposure.adapt", "BrushGizmo", "Composite"};
+  const std::vector<std::string> want = {"Shadow.cascade0",    "Shadow.cascade1", "Shadow.cascade2",
+                                         "Shadow.cascade3",    "GBuffer",         "DeferredLighting",
+                                         "Exposure.histogram", "Exposure.adapt",  "BrushGizmo",
+                                         "Composite",          "Present"};
   EXPECT_EQ(s.renderer.lastExecutionOrder(), want);
   std::ostringstream dot;
   s.renderer.dumpGraph(dot);

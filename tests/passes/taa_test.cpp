@@ -14,41 +14,39 @@ namespace {
 
 namespace rg = render_graph;
 
-// The lighting scene plus a PostProcess hook that runs Taa and reads back its input, its output,
-// the albedo (object masks) and the motion of the same frame.
+// The lighting scene with the TAA feature, reading back its input, its output, the albedo (object
+// masks) and the motion of each frame.
 struct TaaScene {
   explicit TaaScene(passes::TaaSettings settings = {}, bool jitter = true)
-      : scene(kSceneSize, options(jitter)), taa(shaderLoader(), settings) {
+      : scene(kSceneSize, options(settings, jitter)), taa(*scene.renderer.taa()) {
     const std::size_t n = static_cast<std::size_t>(kSceneSize.x) * kSceneSize.y * 4;
     cur.resize(n), out.resize(n), albedo.resize(n), motion.resize(n);
-    scene.renderer.addHook(passes::HookStage::PostProcess, [this](rg::RenderGraph& g, const passes::FrameInputs& in) {
-      rg::Blackboard& bb = g.blackboard();
-      const rg::TextureHandle before = bb.get<passes::HdrData>().hdr;
-      taa.addToGraph(g, in, scene.renderer.size());
+    scene.renderer.setReadback([this](rg::RenderGraph& g, const passes::FrameResources& f) {
       struct Data {
         rg::TextureHandle t[4];
       };
-      const passes::GBufferData& gb = bb.get<passes::GBufferData>();
-      const rg::TextureHandle src[4] = {before, bb.get<passes::HdrData>().hdr, gb.albedo, gb.motion};
+      const rg::TextureHandle src[4] = {f.hdrScene, f.hdr, f.gbuffer.albedo, f.gbuffer.motion};
       float* dst[4] = {cur.data(), out.data(), albedo.data(), motion.data()};
       g.addPass<Data>(
           "TaaTest.readback",
           [&](rg::PassBuilder& b, Data& d) {
-            for (int i = 0; i < 4; ++i) d.t[i] = b.read(src[i], rg::Usage::Sampled);
+            for (int i = 0; i < 4; ++i)
+              d.t[i] = b.read(src[i], rg::Usage::HostRead);
             b.sideEffect();
           },
-          [dst0 = dst[0], dst1 = dst[1], dst2 = dst[2], dst3 = dst[3], bytes = cur.size() * sizeof(float)](
-              const Data& d, rg::PassResources& res) {
-            glMemoryBarrier(GL_ALL_BARRIER_BITS);
+          [dst0 = dst[0], dst1 = dst[1], dst2 = dst[2], dst3 = dst[3],
+           bytes = cur.size() * sizeof(float)](const Data& d, rg::PassResources& res) {
             float* targets[4] = {dst0, dst1, dst2, dst3};
             for (int i = 0; i < 4; ++i)
               glGetTextureImage(res.texture(d.t[i]), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), targets[i]);
           });
     });
   }
-  static passes::RendererOptions options(bool jitter) {
+  static passes::RendererOptions options(passes::TaaSettings settings, bool jitter) {
     passes::RendererOptions o = LightingScene::makeOptions();
     o.jitter = jitter;
+    o.features.taa = true;
+    o.taa = settings;
     return o;
   }
   void frame() {
@@ -68,7 +66,7 @@ struct TaaScene {
   bool redSphere(int i) const { return albedo[i * 4] > 0.7f && albedo[i * 4 + 1] < 0.45f; }
 
   LightingScene scene;
-  passes::Taa taa;
+  passes::Taa& taa;
   std::vector<float> cur, out, albedo, motion, prevCur, prevOut;
 };
 

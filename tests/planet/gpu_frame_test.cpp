@@ -260,7 +260,7 @@ TEST(PlanetGpuFrame, DrawsTheGBufferAndShadowDepth) {
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
+TEST(PlanetGpuFrame, RendererMarchesAsTheDrawersGpuUpdateAndDraws) {
   REQUIRE_GL();
   PlanetDensity d(48);
   d.generate(kDefaultSeed);
@@ -269,9 +269,7 @@ TEST(PlanetGpuFrame, RendererMarchesInAPreGeometryHookAndDraws) {
   opts.shadowResolution = 256;
   opts.timing = rg::TimingMode::Off;
   passes::Renderer renderer(testing::shaderLoader(), {96, 64}, opts);
-  renderer.addGeometry(&gpu, [&gpu] { return gpu.buffers(); });
-  renderer.addHook(passes::HookStage::PreGeometry,
-                   [&gpu](rg::RenderGraph& g, const passes::FrameInputs&) { gpu.addMarchPass(g); });
+  renderer.addGeometry(&gpu);
   passes::FrameInputs in;
   in.camera.position = glm::vec3(0.0f, 0.0f, 48.0f);
   in.camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);

@@ -14,10 +14,12 @@ const TextureDesc kTex{GL_TEXTURE_2D, GL_RGBA16F, 32, 32, 1, 1};
 struct Empty {};
 auto noop = [](const Empty&, PassResources&) {};
 
-constexpr Usage kTextureUsages[] = {Usage::Sampled, Usage::StorageRead, Usage::StorageWrite, Usage::ColorAttachment,
-                                    Usage::DepthAttachment};
-constexpr Usage kBufferUsages[] = {Usage::SsboRead, Usage::SsboWrite, Usage::Uniform, Usage::IndirectArgs,
-                                   Usage::VertexPull};
+constexpr Usage kTextureUsages[] = {Usage::Sampled,         Usage::StorageRead,     Usage::StorageWrite,
+                                    Usage::ColorAttachment, Usage::DepthAttachment, Usage::TransferRead,
+                                    Usage::TransferWrite,   Usage::HostRead,        Usage::Present};
+constexpr Usage kBufferUsages[] = {Usage::SsboRead,      Usage::SsboWrite,  Usage::Uniform,
+                                   Usage::IndirectArgs,  Usage::VertexPull, Usage::TransferRead,
+                                   Usage::TransferWrite, Usage::HostRead};
 
 // Expected bits written out by hand from GL 4.6 §7.13.2 (see barriers.cpp), not computed.
 GLbitfield expectedTexture(Usage before, Usage after) {
@@ -26,6 +28,12 @@ GLbitfield expectedTexture(Usage before, Usage after) {
     if (after == Usage::Sampled) bits = GL_TEXTURE_FETCH_BARRIER_BIT;
     if (after == Usage::StorageRead || after == Usage::StorageWrite) bits = GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
     if (after == Usage::ColorAttachment || after == Usage::DepthAttachment) bits = GL_FRAMEBUFFER_BARRIER_BIT;
+    if (after == Usage::TransferRead || after == Usage::TransferWrite)
+      bits = GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT;
+    if (after == Usage::HostRead)
+      bits = GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT;
+    if (after == Usage::Present)
+      bits = GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT;
   }
   if (after == Usage::StorageWrite) bits |= GL_SHADER_IMAGE_ACCESS_BARRIER_BIT; // WAR / WAW
   return bits;
@@ -37,6 +45,8 @@ GLbitfield expectedBuffer(Usage before, Usage after) {
       bits = GL_SHADER_STORAGE_BARRIER_BIT;
     if (after == Usage::IndirectArgs) bits = GL_COMMAND_BARRIER_BIT;
     if (after == Usage::Uniform) bits = GL_UNIFORM_BARRIER_BIT;
+    if (after == Usage::TransferRead || after == Usage::TransferWrite || after == Usage::HostRead)
+      bits = GL_BUFFER_UPDATE_BARRIER_BIT;
   }
   if (after == Usage::SsboWrite) bits |= GL_SHADER_STORAGE_BARRIER_BIT;
   return bits;
@@ -67,10 +77,15 @@ TEST(BarrierTable, NamedTransitionsFromTheBrief) {
 TEST(BarrierTable, EveryPairMatchesTheSpecTable) {
   for (Usage b : kTextureUsages)
     for (Usage a : kTextureUsages)
-      EXPECT_EQ(barrierBits(b, a), expectedTexture(b, a)) << toString(b) << " -> " << toString(a);
+      EXPECT_EQ(barrierBits(b, a, ResourceKind::Texture), expectedTexture(b, a))
+          << toString(b) << " -> " << toString(a);
   for (Usage b : kBufferUsages)
     for (Usage a : kBufferUsages)
-      EXPECT_EQ(barrierBits(b, a), expectedBuffer(b, a)) << toString(b) << " -> " << toString(a);
+      EXPECT_EQ(barrierBits(b, a, ResourceKind::Buffer), expectedBuffer(b, a))
+          << toString(b) << " -> " << toString(a);
+  // Kind-specific usages never pair across kinds.
+  EXPECT_EQ(barrierBits(Usage::StorageWrite, Usage::SsboRead), 0u);
+  EXPECT_EQ(barrierBits(Usage::SsboWrite, Usage::Present, ResourceKind::Buffer), 0u);
 }
 
 // The compiled graph issues the table's bits for every producer -> consumer pair.
@@ -168,17 +183,19 @@ TEST_F(BarrierTest, ReadsOfAnUnbarrieredPathStillGetTheirBit) {
   EXPECT_EQ(g.barriersBefore("load"), GLbitfield(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT));
 }
 
-TEST_F(BarrierTest, ImportWithPendingShaderWriteBarriersItsFirstConsumer) {
+TEST_F(BarrierTest, ImportWithoutEarlierGraphsStartsClean) {
+  // Nothing executed on this runtime yet: an import's earlier (outside) writes count as finished.
   RenderGraph g(runtime);
-  BufferHandle exposure = g.importBuffer("exposure", {16}, 3, ImportOptions{.pendingShaderWrite = true});
-  BufferHandle plain = g.importBuffer("plain", {16}, 4);
-  g.addPass<Empty>("lighting", [&](PassBuilder& b, Empty&) {
-    b.read(exposure, Usage::Uniform);
-    b.read(plain, Usage::SsboRead);
-    b.sideEffect();
-  }, noop);
+  BufferHandle exposure = g.importBuffer("exposure", {16}, 3);
+  g.addPass<Empty>(
+      "lighting",
+      [&](PassBuilder& b, Empty&) {
+        b.read(exposure, Usage::Uniform);
+        b.sideEffect();
+      },
+      noop);
   g.compile();
-  EXPECT_EQ(g.barriersBefore("lighting"), GLbitfield(GL_UNIFORM_BARRIER_BIT));
+  EXPECT_EQ(g.barriersBefore("lighting"), 0u);
 }
 
 TEST_F(BarrierTest, WriteAfterReadOrdersAndBarriersTheWriter) {

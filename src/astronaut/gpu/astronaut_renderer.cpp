@@ -124,36 +124,22 @@ void AstronautRenderer::skinNow() {
   skin_.dispatchCovering(static_cast<int>(vertexCount_));
 }
 
-passes::GeometryBuffers AstronautRenderer::geometryBuffers() const {
+passes::GeometryBuffers AstronautRenderer::buffers() const {
   passes::GeometryBuffers b;
   b.vertices = current().id();
   b.vertexBytes = current().size();
   return b;
 }
 
-void AstronautRenderer::attach(passes::Renderer& renderer) {
-  renderer.addGeometry(this, [this] { return geometryBuffers(); });
-  renderer.addHook(passes::HookStage::PreGeometry,
-                   [this](rg::RenderGraph& graph, const passes::FrameInputs&) { addSkinningPass(graph); });
-}
-
-void AstronautRenderer::addSkinningPass(rg::RenderGraph& graph) {
+void AstronautRenderer::addGpuUpdate(rg::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
   struct Data {
     rg::BufferHandle skinned;
   };
-  auto* handles = graph.blackboard().tryGet<passes::GeometryBufferHandles>();
-  passes::GeometryBufferHandles::Entry* entry = handles ? handles->find(this) : nullptr;
-  const rg::BufferHandle in = entry && entry->vertices.valid()
-                                  ? entry->vertices
-                                  : graph.importBuffer(name_ + ".vertices", {current().size()}, current().id());
   const Data& d = graph.addPass<Data>(
       name_ + ".skin",
-      [&](rg::PassBuilder& b, Data& data) {
-        data.skinned = b.write(in, rg::Usage::SsboWrite);
-        if (!entry) b.sideEffect(); // nobody in this graph reads it (a test, or the game's own draw)
-      },
+      [&](rg::PassBuilder& b, Data& data) { data.skinned = b.write(handles.vertices, rg::Usage::SsboWrite); },
       [this](const Data&, rg::PassResources&) { skinNow(); });
-  if (entry) entry->vertices = d.skinned;
+  handles.vertices = d.skinned;
 }
 
 void AstronautRenderer::bindDrawInputs() const {

@@ -35,14 +35,11 @@ public:
   // matrix followed by that skin's skinMatrices()).
   void setPalette(std::span<const glm::mat4> palette, const glm::mat4& modelMatrix);
 
-  // Registers the drawer, its skinned buffer and the PreGeometry skinning hook with `renderer`.
-  void attach(passes::Renderer& renderer);
-  // The "Astronaut.skin" compute pass: writes this frame's skinned buffer and renames its handle in
-  // GeometryBufferHandles (imports the buffer itself when the drawer was not registered).
-  void addSkinningPass(rg::RenderGraph& graph);
+  // The "Astronaut.skin" compute pass, the drawer's GPU update: writes this frame's skinned buffer.
+  void addGpuUpdate(rg::RenderGraph& graph, passes::DrawerBufferHandles& handles) override;
   // Records the dispatch now, outside any graph (tests); the caller issues the barrier it needs.
   void skinNow();
-  passes::GeometryBuffers geometryBuffers() const;
+  passes::GeometryBuffers buffers() const override;
 
   const char* name() const override { return name_.c_str(); }
   void drawGBuffer(GLuint viewUbo) override;

@@ -1,0 +1,75 @@
+// Renderer::buildFrame: the whole frame in one place, in execution order. Every stage takes the
+// handles it reads and returns the ones it wrote, so the order below is the data flow
+// (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL -> sky + lighting -> exposure
+// -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present.
+#include "passes/atmosphere.h"
+#include "passes/dynamic_sky.h"
+#include "passes/renderer.h"
+
+namespace terranaut::passes {
+
+FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
+  FrameResources f;
+  f.geometry = importGeometry(g);
+  for (GeometryBufferHandles::Entry& e : f.geometry.entries)
+    e.drawer->addGpuUpdate(g, e); // march, skinning
+
+  f.shadow = shadow_.add(g, cascades_, f.geometry, options_.cascades.count);
+  f.gbuffer = gbuffer_.add(g, size_, f.geometry, viewUbo_.id());
+  f.ao = gtao_ ? gtao_->add(g, f.gbuffer, in)
+               : AoData{g.importTexture("ao.white", whiteAo_.desc(), whiteAo_.id())};
+  f.ibl = sky_ ? skyIbl(g, in) : lighting_.importIbl(g);
+
+  // The sky writes the pixels without geometry, the lighting the others: no clear needed.
+  rg::TextureHandle hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, size_.x, size_.y, 1, 1});
+  if (atmosphere_)
+    hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
+  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, {!atmosphere_, options_.skyColor});
+  f.hdrLit = hdr;
+  f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
+
+  if (in.brush.visible)
+    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush);
+  if (atmosphere_)
+    hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
+  if (clouds_ && in.clouds)
+    hdr = addClouds(g, hdr, f.gbuffer, in);
+  f.hdrScene = hdr;
+
+  if (taa_)
+    hdr = taa_->add(g, hdr, f.gbuffer, in); // resolves the jitter; passes through when !in.taa
+  if (bloom_)
+    hdr = bloom_->add(g, hdr);
+  f.hdr = hdr;
+
+  f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),
+                            {options_.skyColor, options_.litViewExposure});
+  g.present(f.output); // the app blits, samples (HUD) or reads it next
+  return f;
+}
+
+// The IBL maps: the first frame bakes them whole; later gate firings re-bake one step per frame into
+// the back set (DynamicSky::requestBake), so walking never costs a whole-bake frame.
+IblData Renderer::skyIbl(rg::RenderGraph& g, const FrameInputs& in) {
+  atmosphere_->setSkyViewInputs(in.camera.position, in.towardSun);
+  DynamicSky::Handles h;
+  if (sky_->bakeCount() == 0) {
+    h = sky_->addBakePass(g, in.towardSun, in.bakePosition);
+  } else {
+    if (in.sunMovedPastGate) sky_->requestBake(in.towardSun, in.bakePosition);
+    h = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
+  }
+  return IblData{h.irradiance, h.prefiltered, h.brdfLut, sky_->prefilteredMips()};
+}
+
+// The cloud passes still find their inputs on the blackboard (src/passes/clouds.h).
+rg::TextureHandle Renderer::addClouds(rg::RenderGraph& g, rg::TextureHandle hdr, const GBufferData& gbuffer,
+                                      const FrameInputs& in) {
+  rg::Blackboard& bb = g.blackboard();
+  bb.add<GBufferData>(gbuffer);
+  bb.add<HdrData>(HdrData{hdr});
+  clouds_->addToGraph(g, in, size_);
+  return bb.get<HdrData>().hdr;
+}
+
+} // namespace terranaut::passes
