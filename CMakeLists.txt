@@ -32,6 +32,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Saves and undo: zstd compression, xxHash checksums (game/save_file.h, planet/word_codec.h).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # Fuzz build: a separate build dir configured with clang++-14 and -DTERRANAUT_FUZZ=ON builds only the
@@ -79,7 +81,8 @@ target_compile_options(terranaut_core PRIVATE ${TERRANAUT_WARNINGS} -ffp-contrac
 # -ffp-contract=off: no fused multiply-adds, so seeded generation gives the same bytes on every machine.
 target_compile_definitions(terranaut_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL GLFW_INCLUDE_NONE)
-target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB PkgConfig::XXHASH ${CMAKE_DL_LIBS})
+target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB
+  PkgConfig::ZSTD PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 
 add_executable(terranaut ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 target_compile_options(terranaut PRIVATE ${TERRANAUT_WARNINGS})

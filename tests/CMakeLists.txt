@@ -17,7 +17,9 @@ foreach(module io platform gl render_graph passes planet astronaut game app tool
     target_compile_options(test_${module} PRIVATE ${TERRANAUT_WARNINGS})
     target_link_libraries(test_${module} PRIVATE terranaut_testing GTest::gtest_main)
     gtest_discover_tests(test_${module} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-      PROPERTIES ENVIRONMENT "TERRANAUT_BIN=$<TARGET_FILE:terranaut>" TIMEOUT 600 LABELS ${module}
+      # XDG_DATA_HOME: windowed runs autosave by default (app/save_slots.h); tests never write to $HOME.
+      PROPERTIES ENVIRONMENT "TERRANAUT_BIN=$<TARGET_FILE:terranaut>"
+      ENVIRONMENT_MODIFICATION "XDG_DATA_HOME=set:${CMAKE_BINARY_DIR}/test_output/xdg" TIMEOUT 600 LABELS ${module}
       DISCOVERY_TIMEOUT 60)
     # End-to-end tests run the game and the tools binaries.
     add_dependencies(test_${module} terranaut imgdiff make_astronaut)

@@ -5,10 +5,12 @@
 #include "app/atomic_file.h"
 #include "app/bench_report.h"
 #include "app/hud.h"
+#include "app/save_slots.h"
 #include "astronaut/animation_state_machine.h"
 #include "astronaut/fallback_figure.h"
 #include "astronaut/gltf_model.h"
 #include "astronaut/gpu/astronaut_renderer.h"
+#include "game/save_file.h"
 #include "game/sun.h"
 #include "planet/mesh_export.h"
 #include "planet/planet_bench_report.h"
@@ -41,6 +43,7 @@ GameScene::GameScene(const SceneContext& ctx)
       sim_(game::SimOptions{planet::resolveGrid(ctx.options.grid, ctx.caps.software), ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
       size_(ctx.size), windowed_(ctx.windowed), backend_(ctx.backend), rendererName_(ctx.caps.renderer),
       shaders_(ctx.shaders), software_(ctx.caps.software), quality_(presetFor(ctx)) {
+  startSaves(ctx.windowed); // --load first: a bad file fails before any GL work
   passes::RendererOptions ro;
   // Shadow texels should roughly match screen texels; llvmpipe pays for every one of them.
   int shadowRes = 512;
@@ -100,9 +103,21 @@ void GameScene::loadAstronaut(const gl::ShaderLoader& shaders) {
   astronautGpu_ = std::make_unique<astronaut::gpu::AstronautRenderer>(*model_, shaders);
 }
 
+// Quick slot, autosave and --load (app/save_slots.h). Throws on a bad --load file (exit 3).
+void GameScene::startSaves(bool windowed) {
+  const std::filesystem::path dir =
+      options_.dataDir.empty() ? defaultDataDirectory() : std::filesystem::path(options_.dataDir);
+  saves_ = std::make_unique<SaveSlots>(dir, options_.autosave.value_or(windowed), sim_.changeCount());
+  if (options_.load.empty()) return;
+  const SaveOutcome o = loadGameFile(sim_, options_.load);
+  if (!o.ok) throw std::runtime_error(o.message);
+  saves_->noteLoad(o, options_.load, sim_.changeCount());
+}
+
 void GameScene::step(const platform::InputState& input, double dt) {
   if (input.pressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
   sim_.step(input, static_cast<float>(dt));
+  saves_->step(sim_, input, dt);
   const game::Gait& g = sim_.controller().gait();
   animation_->update(astronaut::GaitInput{g.grounded, g.jumping, g.groundSpeed, g.running}, static_cast<float>(dt));
   bakePending_ = bakePending_ || sim_.bakeThisFrame();
@@ -174,6 +189,12 @@ void GameScene::drawHud(double frameMs) {
   d.quality = std::string(passes::qualityName(quality_.quality));
   d.qualityLines = passes::describeQuality(quality_);
   d.showHelp = showHelp_;
+  d.brushKind = std::string(game::brushKindName(sim_.brush().kind()));
+  if (sim_.brush().kind() == game::BrushKind::Stamp) d.brushKind += " " + std::string(game::stampShapeName(sim_.brush().shape()));
+  d.undoDepth = sim_.undoHistory().undoDepth();
+  d.redoDepth = sim_.undoHistory().redoDepth();
+  d.notice = saves_->notice();
+  d.noticeError = saves_->noticeIsError();
   hud_->render(d, renderer_->outputTexture(), size_);
 }
 
@@ -186,6 +207,7 @@ void GameScene::onFramebufferResize(glm::ivec2 size) {
 
 void GameScene::dumpState(nlohmann::json& j) const {
   game::writeDumpState(sim_, j);
+  saves_->dumpState(j);
   j["march_count"] = planet_->marchCount();
   j["triangle_count"] = renderer_->triangleCount();
   j["quality"] = passes::qualityName(quality_.quality);
@@ -194,13 +216,15 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["terrain_mesh_bytes"] = planet_->meshBytes();
   if (!planet_->poolError().empty()) j["terrain_pool_error"] = planet_->poolError();
   const glm::vec3 o = sim_.density().origin();
-  j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()}};
+  j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()},
+                  {"xxh64", game::checksumHex(game::densityChecksum(sim_.density().data()))}};
   j["animation"] = {{"state", astronaut::gaitStateName(animation_->state())},
                     {"playback_rate", animation_->playbackRate()},
                     {"fade_weight", animation_->fadeWeight()}};
 }
 
 bool GameScene::writeExports(std::string& error) {
+  if (!saves_->onExit(sim_, options_.save, error)) return false;
   if (!options_.exportMesh.empty() && !planet::writePly(options_.exportMesh, planet_->readMesh(), &error)) return false;
   if (!options_.exportDensity.empty() && !planet::writeNpy(options_.exportDensity, sim_.density(), &error)) return false;
   if (!options_.dumpGraph.empty()) {

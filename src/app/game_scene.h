@@ -25,6 +25,7 @@ class AstronautRenderer;
 namespace terranaut::app {
 
 class Hud;
+class SaveSlots;
 
 class GameScene final : public Scene {
 public:
@@ -46,6 +47,7 @@ public:
 private:
   passes::FrameInputs frameInputs() const;
   void loadAstronaut(const gl::ShaderLoader& shaders);
+  void startSaves(bool windowed);
 
   const Options& options_;
   game::Simulation sim_;
@@ -55,6 +57,7 @@ private:
   std::unique_ptr<passes::Renderer> renderer_;
   std::uint64_t regenerationsSeen_ = 0;
   std::unique_ptr<Hud> hud_;
+  std::unique_ptr<SaveSlots> saves_;
   std::unique_ptr<astronaut::Model> model_;
   std::unique_ptr<astronaut::AnimationStateMachine> animation_;
   glm::ivec2 size_;

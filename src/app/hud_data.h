@@ -24,6 +24,10 @@ struct HudData {
   float frameMs = 0.0f;
   float brushRadius = 0.0f;
   bool brushCarve = false; // false: add terrain (left mouse), true: carve (right mouse)
+  std::string brushKind;   // empty or "sculpt": the add/carve line; else e.g. "smooth", "stamp cube"
+  std::size_t undoDepth = 0, redoDepth = 0; // the undo line shows when either is non-zero
+  std::string notice;      // save/load confirmation or error, shown for two seconds
+  bool noticeError = false;
   bool exposureAuto = true;
   float exposureValue = 1.0f; // shown only when exposureAuto is false
   double latitudeDeg = 0.0;

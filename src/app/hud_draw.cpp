@@ -17,6 +17,7 @@ constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGui
 constexpr float kMargin = 8.0f;
 const ImVec4 kAddColour(0.45f, 0.95f, 0.45f, 1.0f);   // matches the green brush gizmo
 const ImVec4 kCarveColour(1.0f, 0.45f, 0.40f, 1.0f);  // matches the red brush gizmo
+const ImVec4 kToolColour(0.55f, 0.80f, 1.00f, 1.0f);  // smooth / flatten / stamp (gizmo is blue-ish too)
 const ImVec4 kDimColour(0.70f, 0.72f, 0.78f, 1.0f);
 const ImVec4 kTitleColour(0.95f, 0.78f, 0.45f, 1.0f);
 
@@ -90,7 +91,10 @@ void drawInfoPanel(const HudData& d) {
   ImGui::SetNextWindowBgAlpha(0.55f);
   if (ImGui::Begin("##hud.info", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize)) {
     text(formatFps(d.fps, d.frameMs));
-    text(d.brushCarve ? kCarveColour : kAddColour, formatBrush(d.brushRadius, d.brushCarve));
+    const bool sculpt = d.brushKind.empty() || d.brushKind == "sculpt";
+    text(!sculpt ? kToolColour : d.brushCarve ? kCarveColour : kAddColour,
+         formatBrushKind(d.brushRadius, d.brushKind, d.brushCarve));
+    if (d.undoDepth > 0 || d.redoDepth > 0) text(kDimColour, formatUndo(d.undoDepth, d.redoDepth));
     text(formatExposure(d.exposureAuto, d.exposureValue));
     text(formatLatLon(d.latitudeDeg, d.longitudeDeg));
     text(formatTriangles(d.triangleCount));
@@ -146,6 +150,16 @@ void drawHelp(const HudData& d, ImVec2 size) {
   ImGui::End();
 }
 
+// Save/load confirmation: one line centred near the top, over the image.
+void drawNotice(const HudData& d, ImVec2 size) {
+  if (d.notice.empty()) return;
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImVec2 ts = ImGui::CalcTextSize(d.notice.c_str());
+  const ImVec2 pos(std::floor((size.x - ts.x) * 0.5f), std::floor(size.y * 0.12f));
+  dl->AddRectFilled(ImVec2(pos.x - 6, pos.y - 3), ImVec2(pos.x + ts.x + 6, pos.y + ts.y + 3), IM_COL32(0, 0, 0, 150), 3.0f);
+  dl->AddText(pos, d.noticeError ? IM_COL32(255, 115, 100, 255) : IM_COL32(235, 235, 235, 255), d.notice.c_str());
+}
+
 void drawHint(ImVec2 size) {
   const float h = ImGui::GetFontSize();
   shadowedText(ImGui::GetBackgroundDrawList(), ImVec2(kMargin, size.y - kMargin - h), "F1: help");
@@ -192,6 +206,7 @@ void buildFrame(const HudData& data, ImVec2 displaySize, ImFont* titleFont) {
     return;
   }
   drawInfoPanel(data);
+  drawNotice(data, displaySize);
   if (data.showHelp) {
     drawHelp(data, displaySize);
   } else {

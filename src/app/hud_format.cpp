@@ -17,7 +17,9 @@ constexpr std::array kControls{
     HudControl{"Look", "mouse (click captures, Esc frees)"},
     HudControl{"Add terrain", "left mouse"},
     HudControl{"Carve terrain", "right mouse"},
+    HudControl{"Brush kind", "1-4: sculpt smooth flatten stamp"},
     HudControl{"Brush size", "[ / ]"},
+    HudControl{"Undo / redo, save / load", "Ctrl+Z / Ctrl+Y, F5 / F9"},
     HudControl{"Camera zoom", "mouse wheel"},
     HudControl{"Toggle auto-exposure", "E"},
     HudControl{"Regenerate planet", "R"},
@@ -45,6 +47,15 @@ std::string formatFps(float fps, float frameMs) {
 std::string formatBrush(float radius, bool carve) {
   return (printable(radius) ? format("brush %.2f", radius) : std::string("brush --")) +
          (carve ? "  carve" : "  add");
+}
+
+std::string formatBrushKind(float radius, const std::string& kind, bool carve) {
+  if (kind.empty() || kind == "sculpt") return formatBrush(radius, carve);
+  return (printable(radius) ? format("brush %.2f", radius) : std::string("brush --")) + "  " + kind;
+}
+
+std::string formatUndo(std::size_t undoDepth, std::size_t redoDepth) {
+  return format("undo %zu  redo %zu", undoDepth, redoDepth);
 }
 
 std::string formatExposure(bool autoMode, float value) {

@@ -67,6 +67,7 @@ constexpr std::array<std::pair<std::string_view, DebugView>, 10> kViews{{{"albed
                                                                         {"motion", DebugView::Motion}}};
 constexpr std::array<std::pair<std::string_view, SceneKind>, 2> kScenes{
     {{"game", SceneKind::Game}, {"pattern", SceneKind::Pattern}}};
+constexpr std::array<std::pair<std::string_view, bool>, 2> kOnOff{{{"on", true}, {"off", false}}};
 constexpr std::array<std::pair<std::string_view, QualityLevel>, 3> kQualities{
     {{"low", QualityLevel::Low}, {"medium", QualityLevel::Medium}, {"high", QualityLevel::High}}};
 constexpr std::array<std::pair<std::string_view, AstronautFix>, 2> kFixes{
@@ -171,6 +172,18 @@ const std::array kFlags = {
     [](Options& o, std::string_view v) { QualityLevel q{}; auto e = parseEnum(v, q, kQualities); if (e.empty()) o.quality = q; return e; }},
   FlagSpec{"no-debug", "", "do not request a KHR_debug context",
     [](Options& o, std::string_view) { o.noDebug = true; return std::string(); }},
+  FlagSpec{"save", "FILE", "save the game to FILE at the end of the run (atomic: temp file, fsync, rename)",
+    [](Options& o, std::string_view v) { return nonEmpty(o.save, v); }},
+  FlagSpec{"load", "FILE", "start from a save (a bad file: one line naming it and the reason, exit 3)",
+    [](Options& o, std::string_view v) { return nonEmpty(o.load, v); }},
+  FlagSpec{"data-dir", "DIR", "quick slot (F5/F9) and autosave folder (default $XDG_DATA_HOME/terranaut)",
+    [](Options& o, std::string_view v) { return nonEmpty(o.dataDir, v); }},
+  FlagSpec{"autosave", "on|off", "autosave every 60 s of editing and on exit (default: on in a window, off headless)",
+    [](Options& o, std::string_view v) {
+      bool on = false;
+      auto e = parseEnum(v, on, kOnOff);
+      if (e.empty()) o.autosave = on;
+      return e; }},
 };
 // clang-format on
 

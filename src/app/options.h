@@ -64,6 +64,10 @@ struct Options {
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
   std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
+  std::string save;     // --save FILE: write the game there at the end of the run
+  std::string load;     // --load FILE: start from this save
+  std::string dataDir;  // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
+  std::optional<bool> autosave; // --autosave on|off; unset: on in a window, off headless
 };
 
 // Either options or a one-line usage error naming the flag; the caller prints it and exits 2.

@@ -17,14 +17,16 @@ const glm::vec3 kSpawnHeadingHint{-1.0f, 0.0f, 0.0f};
 
 } // namespace
 
-Simulation::Simulation(const SimOptions& options) : options_(options), seed_(options.seed), density_(options.grid) {
+Simulation::Simulation(const SimOptions& options)
+    : options_(options), seed_(options.seed), density_(options.grid), undo_(options.undoBudget) {
   density_.generate(seed_);
+  pristine_ = density_.data();
   exposure_ = options.noExposure ? ExposureMode::Fixed : ExposureMode::Auto;
   respawn();
 }
 
 Simulation::Simulation(const SimOptions& options, planet::PlanetDensity&& density)
-    : options_(options), seed_(options.seed), density_(std::move(density)) {
+    : options_(options), seed_(options.seed), density_(std::move(density)), undo_(options.undoBudget) {
   exposure_ = options.noExposure ? ExposureMode::Fixed : ExposureMode::Auto;
   respawn();
 }
@@ -42,7 +44,43 @@ void Simulation::regenerate() {
   ++seed_;
   ++regenerations_;
   density_.generate(seed_);
+  pristine_ = density_.data();
+  undo_.clear();
+  ++changes_;
   respawn();
+}
+
+void Simulation::restore(std::vector<float>&& data, std::vector<float>&& reference, const RestoredState& st) {
+  density_.mutableData() = std::move(data);
+  density_.markAllDirty();
+  pristine_ = std::move(reference);
+  seed_ = st.seed;
+  undo_.clear();
+  ++changes_;
+  ControllerState cs;
+  cs.position = st.position;
+  cs.up = glm::normalize(st.position);
+  cs.heading = transportTangent(st.heading, cs.up, glm::vec3(0.0f, 1.0f, 0.0f));
+  controller_.setState(cs);
+  camera_.reset(cs.up, st.cameraReference);
+  camera_.setYawPitch(st.cameraYaw, st.cameraPitch);
+  camera_.setDistance(st.cameraDistance);
+  camera_.update(density_, cs.position, cs.up, 0.0f);
+  brush_.setKindAndShape(st.brushKind, st.stampShape);
+  brush_.setRadius(st.brushRadius);
+  refreshSun();
+}
+
+bool Simulation::undo() {
+  if (!undo_.undo(density_)) return false;
+  ++changes_;
+  return true;
+}
+
+bool Simulation::redo() {
+  if (!undo_.redo(density_)) return false;
+  ++changes_;
+  return true;
 }
 
 void Simulation::refreshSun() { towardSun_ = towardSun(controller_.state().up); }
@@ -53,6 +91,14 @@ void Simulation::step(const platform::InputState& in, float dt) {
   if (in.pressed(GLFW_KEY_R)) regenerate();
   if (in.pressed(GLFW_KEY_LEFT_BRACKET)) brush_.shrink();
   if (in.pressed(GLFW_KEY_RIGHT_BRACKET)) brush_.grow();
+  constexpr BrushKind kKeyKinds[] = {BrushKind::Sculpt, BrushKind::Smooth, BrushKind::Flatten, BrushKind::Stamp};
+  for (int k = 0; k < 4; ++k)
+    if (in.pressed(GLFW_KEY_1 + k)) brush_.select(kKeyKinds[k]);
+  // Ctrl+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo (one stroke each).
+  const bool ctrl = in.down(GLFW_KEY_LEFT_CONTROL) || in.down(GLFW_KEY_RIGHT_CONTROL);
+  const bool shift = in.down(GLFW_KEY_LEFT_SHIFT) || in.down(GLFW_KEY_RIGHT_SHIFT);
+  if (ctrl && in.pressed(GLFW_KEY_Z)) shift ? redo() : undo();
+  if (ctrl && in.pressed(GLFW_KEY_Y)) redo();
 
   const bool live = in.cursorCaptured || options_.scriptDriven;
   if (live) camera_.look(in.mouseDelta);
@@ -71,7 +117,8 @@ void Simulation::step(const platform::InputState& in, float dt) {
 
   const bool add = live && in.button(platform::MouseButton::Left);
   const bool carve = live && in.button(platform::MouseButton::Right);
-  brushHit_ = brush_.update(density_, camera_.position(), camera_.forward(), add, carve, dt);
+  brushHit_ = brush_.update(density_, camera_.position(), camera_.forward(), add, carve, dt, &undo_);
+  if (brushHit_.edited) ++changes_;
 
   refreshSun();
   bakeThisFrame_ = bakeGate_.update(towardSun_);
@@ -106,10 +153,15 @@ void writeDumpState(const Simulation& sim, nlohmann::json& out) {
   out["brush"] = {
       {"radius", sim.brush().radius()},
       {"mode", sim.brush().mode() == BrushMode::Add ? "add" : "carve"},
+      {"kind", brushKindName(sim.brush().kind())},
+      {"stamp_shape", stampShapeName(sim.brush().shape())},
       {"hit_valid", hit.valid},
       {"hit_position", vec3Json(hit.position)},
       {"hit_distance", hit.distance},
   };
+  const planet::DensityUndo& u = sim.undoHistory();
+  out["undo"] = {{"depth", u.undoDepth()}, {"redo_depth", u.redoDepth()}, {"bytes", u.bytes()},
+                 {"budget", u.budget()}, {"dropped", u.droppedStrokes()}, {"last_stroke_bytes", u.lastEntryBytes()}};
   out["sun"] = {{"direction", vec3Json(sim.sunDirection())}, {"toward_sun", vec3Json(sim.towardSunDir())}};
   out["ibl_bake_count"] = sim.bakeGate().bakeCount();
   out["exposure"] = {{"mode", sim.exposureMode() == ExposureMode::Auto ? "auto" : "fixed"},

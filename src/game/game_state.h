@@ -7,6 +7,7 @@
 #include "game/planet_controller.h"
 #include "game/sun.h"
 #include "game/terraform.h"
+#include "planet/density_undo.h"
 #include "planet/planet_density.h"
 #include "platform/input_state.h"
 
@@ -27,6 +28,19 @@ struct SimOptions {
   // Mouse look and brush buttons normally apply only while the cursor is captured (the capturing
   // click must not sculpt); a headless script drives them regardless.
   bool scriptDriven = false;
+  std::size_t undoBudget = planet::kDefaultUndoBudget; // bytes of compressed stroke history
+};
+
+// Everything a save restores besides the density itself (see game/save_game.h).
+struct RestoredState {
+  std::uint64_t seed = 0;
+  glm::vec3 position{0.0f};
+  glm::vec3 heading{0.0f, 1.0f, 0.0f};
+  glm::vec3 cameraReference{0.0f, 1.0f, 0.0f};
+  float cameraYaw = 0.0f, cameraPitch = 0.0f, cameraDistance = 0.0f;
+  BrushKind brushKind = BrushKind::Sculpt;
+  planet::StampShape stampShape = planet::StampShape::Cube;
+  float brushRadius = kBrushDefaultRadius;
 };
 
 class Simulation {
@@ -36,8 +50,14 @@ public:
 
   // One fixed step; pass kFixedDt (the app accumulates wall time into whole steps).
   void step(const platform::InputState& input, float dt = kFixedDt);
-  void regenerate(); // seed + 1, regenerate the field, respawn
+  void regenerate(); // seed + 1, regenerate the field, respawn; clears the undo history
   void respawn();
+  // Replaces the field, seed, astronaut, camera and brush (a loaded save). data must hold grid^3 samples;
+  // reference is the seed's generated field (kept for the next save's XOR encoding; may be empty).
+  // Clears the undo history.
+  void restore(std::vector<float>&& data, std::vector<float>&& reference, const RestoredState& state);
+  bool undo();
+  bool redo();
 
   planet::PlanetDensity& density() { return density_; }
   const planet::PlanetDensity& density() const { return density_; }
@@ -46,6 +66,11 @@ public:
   const OrbitCamera& camera() const { return camera_; }
   OrbitCamera& camera() { return camera_; }
   const Brush& brush() const { return brush_; }
+  const planet::DensityUndo& undoHistory() const { return undo_; }
+  // The generated field of seed() before any edit (empty when built from a prepared field).
+  const std::vector<float>& pristine() const { return pristine_; }
+  // Counts every change of the field (edit frames, undo, redo, regenerate, restore): autosave compares it.
+  std::uint64_t changeCount() const { return changes_; }
   const BrushHit& brushHit() const { return brushHit_; }
   const IblBakeGate& bakeGate() const { return bakeGate_; }
   bool bakeThisFrame() const { return bakeThisFrame_; }
@@ -66,6 +91,9 @@ private:
   OrbitCamera camera_;
   Brush brush_;
   BrushHit brushHit_;
+  planet::DensityUndo undo_;
+  std::vector<float> pristine_;
+  std::uint64_t changes_ = 0;
   IblBakeGate bakeGate_;
   glm::vec3 towardSun_{0.0f, 1.0f, 0.0f};
   bool bakeThisFrame_ = false;

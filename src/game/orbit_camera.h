@@ -48,6 +48,7 @@ public:
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
   glm::vec3 target() const { return target_; }
+  glm::vec3 reference() const { return reference_; } // the transported tangent yaw is measured from
   float yaw() const { return yaw_; }
   float pitch() const { return pitch_; }
   float distance() const { return distance_; }             // the zoom the player asked for

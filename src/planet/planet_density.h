@@ -15,6 +15,9 @@ inline constexpr float kPlanetRadius = 20.0f;     // world units
 inline constexpr float kVolumeHalfExtent = 32.0f; // the volume spans [-32, 32]^3 whatever N is
 inline constexpr float kBorderDensity = 40.0f;    // outermost sample ring, forces a closed mesh
 inline constexpr std::uint64_t kDefaultSeed = 1;  // the planet generate() builds unless told otherwise
+// Bump whenever generate() gives different bytes for a seed: saves store their density as a difference
+// from the regenerated seed planet and refuse to decode against another generator (game/save_file.h).
+inline constexpr std::uint32_t kGeneratorVersion = 1;
 
 // The grid a run starts with unless --grid says otherwise: 64 on a software renderer (llvmpipe remeshes
 // on two CPU cores), 128 on a hardware GPU. requested > 0 wins.
@@ -69,6 +72,12 @@ public:
   bool isDirty() const { return !dirty_.empty(); }
   void clearDirty() { dirty_ = {}; }
   void markAllDirty() { dirty_ = {glm::ivec3(0), glm::ivec3(n_)}; }
+  // Grows the dirty box by box (clamped to the grid): for kernels outside this class (planet/brushes.h, undo).
+  void markDirty(const DirtyBox& box) {
+    const DirtyBox b{glm::max(box.min, glm::ivec3(0)), glm::min(box.max, glm::ivec3(n_))};
+    if (b.empty()) return;
+    dirty_ = dirty_.empty() ? b : DirtyBox{glm::min(dirty_.min, b.min), glm::max(dirty_.max, b.max)};
+  }
   std::uint64_t seed() const { return seed_; }
 
 private:

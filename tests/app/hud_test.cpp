@@ -92,18 +92,23 @@ TEST(HudFormat, NumbersAndHemispheres) {
   EXPECT_EQ(app::formatPercent(1.7f), "100%");
   EXPECT_EQ(app::formatBrush(2.5f, true), "brush 2.50  carve");
   EXPECT_EQ(app::formatBrush(2.5f, false), "brush 2.50  add");
+  EXPECT_EQ(app::formatBrushKind(2.5f, "sculpt", true), "brush 2.50  carve");
+  EXPECT_EQ(app::formatBrushKind(3.0f, "stamp cylinder", false), "brush 3.00  stamp cylinder");
+  EXPECT_EQ(app::formatUndo(3, 1), "undo 3  redo 1");
   EXPECT_EQ(app::formatFps(60.0f, 16.666f), "fps 60.0  (16.67 ms)");
 }
 
 TEST(HudFormat, HelpListsEverySpecControl) {
   // The spec's "Controls" table, plus F1 for the overlay itself.
-  const std::array<std::pair<std::string, std::string>, 11> expected{{{"Move", "W A S D"},
+  const std::array<std::pair<std::string, std::string>, 13> expected{{{"Move", "W A S D"},
                                                                        {"Run", "hold Shift"},
                                                                        {"Jump", "Space"},
                                                                        {"Look", "mouse"},
                                                                        {"Add terrain", "left mouse"},
                                                                        {"Carve terrain", "right mouse"},
+                                                                       {"Brush kind", "1-4"},
                                                                        {"Brush size", "[ / ]"},
+                                                                       {"Undo / redo, save / load", "Ctrl+Z / Ctrl+Y, F5 / F9"},
                                                                        {"Camera zoom", "mouse wheel"},
                                                                        {"Toggle auto-exposure", "E"},
                                                                        {"Regenerate planet", "R"},

@@ -176,13 +176,27 @@ TEST(Options, Errors) {
   EXPECT_EQ(parseError({"--grid", "8", "--bogus"}), "--grid: '8' is outside 32..256");
 }
 
+TEST(Options, SaveFlags) {
+  auto r = parseOptions(std::vector<std::string>{"--save", "a.tnsave", "--load=b.tnsave", "--data-dir", "/d"});
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.options.save, "a.tnsave");
+  EXPECT_EQ(r.options.load, "b.tnsave");
+  EXPECT_EQ(r.options.dataDir, "/d");
+  EXPECT_FALSE(r.options.autosave.has_value());
+  EXPECT_EQ(parseOptions(std::vector<std::string>{"--autosave", "off"}).options.autosave, false);
+  EXPECT_EQ(parseOptions(std::vector<std::string>{"--autosave=on"}).options.autosave, true);
+  EXPECT_EQ(parseError({"--autosave", "yes"}), "--autosave: expected on|off, got 'yes'");
+  EXPECT_EQ(parseError({"--load="}), "--load: expected a file name");
+}
+
 TEST(Options, HelpListsEveryFlag) {
   const std::string help = helpText();
   const char* flags[] = {"--help", "--backend", "--headless", "--size", "--frames", "--script", "--screenshot",
                          "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug", "--quality"};
+                         "--scene", "--shader-dir", "--no-debug", "--quality", "--save", "--load", "--data-dir",
+                         "--autosave"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
     // Every flag listed in help must also parse (switches alone, others with a value).

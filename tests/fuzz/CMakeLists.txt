@@ -22,18 +22,21 @@ set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/platform/input_script.cpp
   ${CMAKE_SOURCE_DIR}/src/platform/key_names.cpp
   ${CMAKE_SOURCE_DIR}/src/app/options.cpp
+  ${CMAKE_SOURCE_DIR}/src/game/save_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/planet/word_codec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/tinygltf_impl.cpp)
 add_library(fuzz_core STATIC ${FUZZ_CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL GLFW_INCLUDE_NONE)
 target_compile_options(fuzz_core PUBLIC ${FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link -Wall -Wextra)
 target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
-target_link_libraries(fuzz_core PUBLIC glm::glm PkgConfig::STB)
+target_link_libraries(fuzz_core PUBLIC glm::glm PkgConfig::STB PkgConfig::ZSTD PkgConfig::XXHASH)
 
 # Seconds each harness fuzzes in ctest (about 60 s in all) and extra read-only seed directories.
 set(FUZZ_SECONDS_gltf 30)
 set(FUZZ_SECONDS_input_script 15)
 set(FUZZ_SECONDS_options 15)
+set(FUZZ_SECONDS_save_file 10)
 set(FUZZ_SEEDS_gltf ${CMAKE_SOURCE_DIR}/tests/data/gltf ${CMAKE_SOURCE_DIR}/tests/data/gltf_broken)
 set(FUZZ_SEEDS_input_script ${CMAKE_SOURCE_DIR}/assets/scripts ${CMAKE_SOURCE_DIR}/tests/data/scripts)
 
