@@ -5,11 +5,11 @@
 // depth. A texel whose ray stopped farther than this pixel may hold cloud in front of nothing here,
 // so it gets no weight: clouds never bleed over near geometry. A nearer one stopped early (less
 // cloud, never wrong cloud) and is the fallback when nothing matches.
+#include "clouds/cloud_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba16f) uniform image2D uHdr;
-layout(binding = 3) uniform sampler2D uDepth;
-layout(binding = 6) uniform sampler2D uOverlay;
-uniform int uStride; // 1 = same resolution, 2 = half
+layout(binding = CLOUD_DEPTH_UNIT) uniform sampler2D uDepth;
+layout(binding = CLOUD_OVERLAY_UNIT) uniform sampler2D uOverlay;
 
 // d: this pixel's depth, t: the texel's ray depth (reverse-Z: larger is nearer, 0 = background).
 float depthWeight(float d, float t) {
@@ -23,7 +23,7 @@ void main() {
   ivec2 size = imageSize(uHdr);
   if (any(greaterThanEqual(p, size))) return;
   vec4 cloud;
-  if (uStride == 1) {
+  if (cSteps.z == 1) { // overlay stride: 1 = same resolution, 2 = half
     cloud = texelFetch(uOverlay, p, 0);
   } else {
     ivec2 osize = textureSize(uOverlay, 0);

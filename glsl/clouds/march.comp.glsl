@@ -1,10 +1,14 @@
 #version 450 core
 // Planet cloud march (spec §7): per pixel of the (half- or full-resolution) overlay, integrate the
 // shell range in front of the scene depth and store premultiplied (cloud radiance, 1 - transmittance).
-// The overlay texel (x, y) is the ray through the full-resolution pixel (x, y) * uStride, so the
+// The overlay texel (x, y) is the ray through the full-resolution pixel (x, y) * stride, so the
 // upsample (composite.comp.glsl) can compare depths exactly.
+// Sun light at each sample comes through the atmosphere's transmittance LUT (reddened where it
+// grazes); the cloud is then seen through the air between it and the camera (aerial perspective from
+// the same LUTs), so distant clouds melt into the horizon sky instead of standing as a grey wall.
 #include "lib/noise.glsl"
 #include "lib/view_uniforms.glsl"
+#include "lib/atmosphere.glsl"
 #include "clouds/shell.glsl"
 #include "clouds/density.glsl"
 #ifndef LIGHT_TAPS
@@ -12,11 +16,8 @@
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba16f) uniform writeonly image2D uOverlay;
-layout(binding = 3) uniform sampler2D uDepth;
-uniform ivec4 uSteps; // min steps, max steps, stride (2 = half resolution), unused
-uniform vec4 uAmbient; // rgb ambient (x sun strength), w = light march length in shell thicknesses
+layout(binding = CLOUD_DEPTH_UNIT) uniform sampler2D uDepth;
 
-const float kPi = 3.14159265358979;
 float hg(float c, float g) {
   float d = 1.0 + g * g - 2.0 * g * c;
   return (1.0 - g * g) / (4.0 * kPi * d * sqrt(d));
@@ -38,18 +39,35 @@ float multiScatter(float od, float c) {
 float lightOpticalDepth(vec3 p, vec3 sun, float planetRadius) {
   vec2 g = cloudSphereRange(p, sun, planetRadius);
   if (g.x <= g.y && g.x > 0.0) return 1e4;
-  float len = uAmbient.w * (uShell.y - uShell.x);
+  float len = cNoise.w * (cShell.y - cShell.x);
   float ds = len / float(LIGHT_TAPS);
   float od = 0.0;
   for (int i = 0; i < LIGHT_TAPS; ++i) od += cloudDensity(p + sun * (ds * (float(i) + 0.5)), false);
-  return od * ds * uShell.w;
+  return od * ds * cShell.w;
+}
+
+// Sun illuminance arriving at p through the atmosphere (top-of-atmosphere x transmittance LUT).
+vec3 sunLightAt(vec3 p, vec3 sun) {
+  float r = clamp(length(p), bottomRadius() + 2.0 * kPlanetEps, topRadius() - 2.0 * kPlanetEps);
+  return aSun.rgb * transmittanceToTop(r, dot(normalize(p), sun));
+}
+
+// Transmittance of the air from the camera to p (ratio of the two to-top transmittances along the
+// same ray, valid for rays that do not meet the ground) and the share of the sky's in-scatter that
+// lies in front of p.
+void airToPoint(vec3 cam, vec3 dir, vec3 p, out vec3 tAir, out vec3 inScatterShare) {
+  float rc = lutViewHeight(cam);
+  vec3 tCam = transmittanceToTop(rc, dot(dir, normalize(cam)));
+  vec3 tP = transmittanceToTop(lutViewHeight(p), dot(dir, normalize(p)));
+  tAir = clamp(tCam / max(tP, vec3(1e-4)), 0.0, 1.0);
+  inScatterShare = clamp((1.0 - tAir) / max(1.0 - tCam, vec3(1e-4)), 0.0, 1.0);
 }
 
 void main() {
   ivec2 o = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(o, imageSize(uOverlay)))) return;
   ivec2 fullSize = textureSize(uDepth, 0);
-  ivec2 full = min(o * uSteps.z, fullSize - 1);
+  ivec2 full = min(o * cSteps.z, fullSize - 1);
   float depth = texelFetch(uDepth, full, 0).r;
   vec2 ndc = (vec2(full) + 0.5) / vec2(fullSize) * 2.0 - 1.0;
   vec3 cam = uCameraPos.xyz;
@@ -65,40 +83,56 @@ void main() {
   // (tests, holes): stop there rather than integrate the far side of the shell.
   vec2 g = cloudSphereRange(cam, dir, planetRadius);
   if (g.x <= g.y && g.x > 0.0) tEnd = min(tEnd, g.x);
-  vec2 range = shellRange(cam, dir, uShell.x, uShell.y);
+  vec2 range = shellRange(cam, dir, cShell.x, cShell.y);
   range.y = min(range.y, tEnd);
   if (range.y <= range.x) {
     imageStore(uOverlay, o, vec4(0.0));
     return;
   }
   float span = range.y - range.x;
-  int steps = cloudStepCount(span, uShell.y - uShell.x, uSteps.x, uSteps.y);
+  int steps = cloudStepCount(span, cShell.y - cShell.x, cSteps.x, cSteps.y);
   float ds = span / float(steps);
+  // Per-frame interleaved gradient noise on the start: TAA averages the banding away.
   float t = range.x + ds * interleavedGradientNoise(vec2(full), uTimeFrame.y);
   vec3 sun = normalize(uTowardSun.xyz);
-  vec3 sunLight = uSunColor.rgb * uTowardSun.w;
   float cosTheta = dot(dir, sun);
   float transmittance = 1.0;
   vec3 radiance = vec3(0.0);
+  float depthSum = 0.0, weightSum = 0.0; // opacity-weighted mean distance, for the aerial perspective
   for (int i = 0; i < steps; ++i, t += ds) {
     vec3 p = cam + dir * t;
-    if (cloudDensity(p, false) <= 0.0) continue; // empty space: skip detail and the light march
-    float d = cloudDensity(p, true);
+    // Clouds around a camera that entered the shell fade out instead of filling the screen.
+    float fade = smoothstep(cFade.x, cFade.y, t);
+    if (fade <= 0.0 || cloudDensity(p, false) <= 0.0) continue; // empty: skip detail and light march
+    float d = cloudDensity(p, true) * fade;
     if (d <= 0.0) continue;
-    float sigma = d * uShell.w;
+    float sigma = d * cShell.w;
     float h = cloudHeight(p);
+    vec3 sunLight = sunLightAt(p, sun);
     // Sky light from above: brighter at the tops, dimmed where the sun is below the local horizon.
     float day = smoothstep(-0.15, 0.25, dot(normalize(p), sun));
-    vec3 ambient = uAmbient.rgb * sunLight * (0.35 + 0.65 * h) * day;
+    vec3 ambient = cAmbient.rgb * sunLight * (0.35 + 0.65 * h) * day;
     vec3 scatter = sunLight * multiScatter(lightOpticalDepth(p, sun, planetRadius), cosTheta) + ambient;
     float stepT = exp(-sigma * ds);
     // Energy-conserving step (Hillaire 2015), albedo 1: integral of T * sigma * S over the step.
-    radiance += transmittance * scatter * (1.0 - stepT);
+    float absorbed = transmittance * (1.0 - stepT);
+    radiance += scatter * absorbed;
+    depthSum += t * absorbed;
+    weightSum += absorbed;
     transmittance *= stepT;
     if (transmittance < 0.005) {
       transmittance = 0.0;
       break;
     }
   }
-  imageStore(uOverlay, o, vec4(radiance, 1.0 - transmittance));
+  float alpha = 1.0 - transmittance;
+  if (weightSum > 0.0) {
+    vec3 tAir, share;
+    airToPoint(cam, dir, cam + dir * (depthSum / weightSum), tAir, share);
+    // The sky behind (already in the HDR) holds the whole in-scatter along the ray; the part in front
+    // of the cloud stays visible over it.
+    vec3 sky = skyFromLut(cam, dir, sun).rgb;
+    radiance = radiance * tAir + alpha * sky * share;
+  }
+  imageStore(uOverlay, o, vec4(radiance, alpha));
 }

@@ -1,10 +1,11 @@
 #version 450 core
-// Deferred lighting: sun (GGX + Lambert, cascaded shadows) + IBL diffuse/specular with AO, into the
-// HDR target. Sky pixels (depth == 0) are left as the sky pass wrote them, or get uSkyColor.
+// Deferred lighting: sun (GGX + Lambert, cascaded shadows, cloud shadows) + IBL diffuse/specular with
+// AO, into the HDR target. Sky pixels (depth == 0) are left as the sky pass wrote them, or get uSkyColor.
 #include "lib/view_uniforms.glsl"
 #include "lib/octahedral.glsl"
 #include "lighting/brdf.glsl"
 #include "shadow/cascades.glsl"
+#include "clouds/shadow_sample.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2D uAlbedo;
@@ -58,7 +59,7 @@ void main() {
   float horizonFade = uTimeFrame.w > 0.5 ? 1.0 : smoothstep(-0.05, 0.05, l.y);
 
   float viewDist = -(uView * vec4(pos, 1.0)).z;
-  float vis = ndl > 0.0 ? shadowVisibility(uShadow, pos, n, viewDist) : 0.0;
+  float vis = ndl > 0.0 ? shadowVisibility(uShadow, pos, n, viewDist) * cloudShadowTransmittance(pos) : 0.0;
   vec3 f = fSchlick(vdh, f0);
   vec3 spec = dGgx(ndh, a) * vSmithGgxCorrelated(ndv, ndl, a) * f;
   vec3 diff = (1.0 - f) * diffColor / kPi;

@@ -19,6 +19,7 @@
 #include "passes/render_data.h"
 #include "planet/mesh_export.h"
 #include "planet/planet_gpu.h"
+#include "planet/world_layout.h"
 
 #include <GLFW/glfw3.h>
 
@@ -63,13 +64,13 @@ GameScene::GameScene(const SceneContext& ctx)
   loadAstronaut(ctx.shaders);
   progress(0.55f, "Computing the atmosphere");
   atmosphere_ = std::make_unique<passes::Atmosphere>(ctx.shaders);
-  atmosphere_->setPlanet(planet::kPlanetRadius, 12.0f);
+  atmosphere_->setPlanet(planet::kPlanetRadius, planet::kAtmosphereHeight, planet::kAtmosphereEarthKm);
   sky_ = std::make_unique<passes::DynamicSky>(ctx.shaders, *atmosphere_, 0.7f);
   passes::CloudSettings cs;
   cs.coverage = 0.38f;
   if (software_) cs.quality.maxSteps = 8; // llvmpipe: the surface view crosses the shell steeply anyway
   progress(0.7f, "Growing clouds");
-  clouds_ = std::make_unique<passes::PlanetClouds>(ctx.shaders, cs);
+  clouds_ = std::make_unique<passes::PlanetClouds>(ctx.shaders, *atmosphere_, cs);
   addSkyHooks();
   gtao_ = std::make_unique<passes::Gtao>(ctx.shaders, passes::GtaoSettings::forQuality(software_ ? 1 : 2));
   taa_ = std::make_unique<passes::Taa>(ctx.shaders);
@@ -120,6 +121,7 @@ void GameScene::addSkyHooks() {
             ? sky_->addBakePass(g, in.towardSun, sim_.controller().state().position)
             : sky_->import(g);
     bb.add<passes::IblData>(passes::IblData{ibl.irradiance, ibl.prefiltered, ibl.brdfLut, sky_->prefilteredMips()});
+    clouds_->addShadowPass(g, in); // the lighting samples it
     struct Target {
       rg::TextureHandle hdr;
     };

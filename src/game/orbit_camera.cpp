@@ -2,6 +2,7 @@
 #include "game/orbit_camera.h"
 
 #include "game/planet_controller.h"
+#include "planet/world_layout.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -51,6 +52,9 @@ void OrbitCamera::update(const planet::PlanetDensity& density, glm::vec3 footPos
   auto hit = density.raycast(target_, back, distance_ + kCamCollisionMargin);
   occluded_ = hit.has_value();
   if (hit) allowed = std::clamp(hit->distance - kCamCollisionMargin, kCamMinPulledDistance, distance_);
+  // Stay under the cloud base (src/planet/world_layout.h): pull in along the same ray.
+  const float ceiling = planet::distanceToRadius(target_, back, planet::kCameraCeilingRadius);
+  allowed = std::min(allowed, std::max(ceiling, kCamMinPulledDistance));
   if (allowed < actualDistance_) {
     actualDistance_ = allowed; // snap in: never show the inside of a hill
   } else {

@@ -2,6 +2,7 @@
 #include "passes/atmosphere.h"
 
 #include "gl/debug_output.h"
+#include "passes/render_data.h"
 
 #include <string>
 
@@ -39,8 +40,8 @@ Atmosphere::Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality q)
   setSettings(settings_);
 }
 
-void Atmosphere::setPlanet(float radius, float atmosphereHeight) {
-  AtmosphereSettings s = earthLikeAtmosphere(radius, atmosphereHeight);
+void Atmosphere::setPlanet(float radius, float atmosphereHeight, float earthKm) {
+  AtmosphereSettings s = earthLikeAtmosphere(radius, atmosphereHeight, earthKm);
   // Keep the artistic knobs the caller may have set.
   s.groundAlbedo = settings_.groundAlbedo;
   s.sunIlluminance = settings_.sunIlluminance;
@@ -161,6 +162,7 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
         const auto& desc = res.desc(d.hdr);
         dispatchSky(res.texture(d.hdr), res.texture(d.depth), desc.width, desc.height);
       });
+  g.blackboard().add<AtmosphereLutData>(AtmosphereLutData{trans, ms, view.skyView});
   return sky.hdr;
 }
 

@@ -32,7 +32,9 @@ public:
   explicit Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality quality = {});
 
   // Planet mode (the only mode): Earth-like atmosphere rescaled to the planet, see earthLikeAtmosphere.
-  void setPlanet(float radius, float atmosphereHeight = 12.0f);
+  // earthKm: the Earth altitude mapped onto atmosphereHeight (keep 40 * height / 12 to keep the air
+  // of the 12-unit default and only raise the top).
+  void setPlanet(float radius, float atmosphereHeight = 12.0f, float earthKm = kEarthAtmosphereKm);
   void setSettings(const AtmosphereSettings& settings); // LUTs rebuild on next use
   const AtmosphereSettings& settings() const { return settings_; }
 

@@ -1,12 +1,10 @@
-// PlanetClouds implementation: noise generation at start-up, the march and composite programs and
-// their two graph passes.
+// PlanetClouds implementation: noise generation at start-up, the parameter block, the march,
+// composite and shadow-map programs and their graph passes.
 #include "passes/clouds.h"
 
 #include "gl/debug_output.h"
-#include "passes/clouds_shell.h"
+#include "passes/atmosphere.h"
 #include "passes/render_data.h"
-
-#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <string>
@@ -29,111 +27,185 @@ void generate(const gl::Program& prog, const gl::Texture& tex) {
 }
 } // namespace
 
-PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, CloudSettings settings)
-    : settings_(settings),
+PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere, CloudSettings settings)
+    : settings_(settings), atmosphere_(atmosphere),
       marchProg_(gl::Program::compute(loader, "clouds/march.comp.glsl",
                                       {"LIGHT_TAPS " + std::to_string(std::max(1, settings.quality.lightTaps))})),
       compositeProg_(gl::Program::compute(loader, "clouds/composite.comp.glsl")),
+      shadowProg_(gl::Program::compute(loader, "clouds/shadow_map.comp.glsl")),
       baseNoise_(noiseCube(settings.quality.baseNoiseSize, "clouds.baseNoise")),
-      detailNoise_(noiseCube(settings.quality.detailNoiseSize, "clouds.detailNoise")) {
+      detailNoise_(noiseCube(settings.quality.detailNoiseSize, "clouds.detailNoise")),
+      ubo_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "clouds.params"}) {
   gl::ScopedDebugGroup group("Clouds.noise");
   const gl::Program base = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl");
   const gl::Program detail = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl", {"DETAIL"});
   generate(base, baseNoise_);
   generate(detail, detailNoise_);
+  // Start-up work outside any frame graph: the noise is sampled by every later frame.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 }
 
 void PlanetClouds::setSettings(const CloudSettings& s) {
-  const CloudQuality q = settings_.quality;
+  const CloudQuality built = settings_.quality;
   settings_ = s;
-  settings_.quality = q;
+  settings_.quality.lightTaps = built.lightTaps;
+  settings_.quality.baseNoiseSize = built.baseNoiseSize;
+  settings_.quality.detailNoiseSize = built.detailNoiseSize;
 }
 
 glm::ivec2 PlanetClouds::overlaySize(glm::ivec2 full) const {
   return settings_.quality.halfResolution ? (full + 1) / 2 : full;
 }
 
-void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, float time,
-                                 float planetRadius) const {
+CloudShadowFrame PlanetClouds::shadowFrame(glm::vec3 towardSun, float planetRadius) const {
+  // The square covers everything below the cloud base (the whole planet seen from the sun).
+  const float base = planetRadius + settings_.baseAltitude, top = planetRadius + settings_.topAltitude;
+  return cloudShadowFrame(towardSun, base, top + 1.0f);
+}
+
+void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towardSun) {
   const CloudSettings& s = settings_;
-  const GLuint id = marchProg_.id();
-  const glm::mat3 frame = cloudNoiseFrame(time, s.windSpeed, planetRadius + 0.5f * (s.baseAltitude + s.topAltitude));
-  glProgramUniformMatrix3fv(id, marchProg_.uniform("uNoiseFrame"), 1, GL_FALSE, glm::value_ptr(frame));
-  glProgramUniform4f(id, marchProg_.uniform("uShell"), planetRadius + s.baseAltitude, planetRadius + s.topAltitude,
-                     s.coverage, s.extinction);
-  glProgramUniform4f(id, marchProg_.uniform("uNoise"), 1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, 0.0f);
-  glProgramUniform4i(id, marchProg_.uniform("uSteps"), s.quality.minSteps, std::max(s.quality.minSteps, s.quality.maxSteps),
-                     s.quality.halfResolution ? 2 : 1, 0);
-  glProgramUniform4f(id, marchProg_.uniform("uAmbient"), s.ambient.r, s.ambient.g, s.ambient.b, s.lightMarchLength);
-  glBindTextureUnit(3, depth);
-  glBindTextureUnit(4, baseNoise_.id());
-  glBindTextureUnit(5, detailNoise_.id());
+  const CloudQuality& q = s.quality;
+  const float rIn = planetRadius + s.baseAltitude, rOut = planetRadius + s.topAltitude;
+  CloudUniforms u{};
+  u.noiseFrame = glm::mat4(cloudNoiseFrame(time, s.windSpeed, 0.5f * (rIn + rOut)));
+  u.shell = {rIn, rOut, s.coverage, s.extinction};
+  u.noise = {1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, s.lightMarchLength};
+  u.fade = {s.cameraFadeStart, s.cameraFadeEnd, s.shadowExtinctionScale, 0.0f};
+  u.ambient = glm::vec4(s.ambient, 0.0f);
+  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.halfResolution ? 2 : 1, std::max(1, q.shadowSteps)};
+  if (q.shadowMapSize > 0) {
+    const CloudShadowFrame f = shadowFrame(towardSun, planetRadius);
+    u.shadowU = glm::vec4(f.u, 0.5f / f.extent);
+    u.shadowV = glm::vec4(f.v, 0.0f);
+    u.shadowS = glm::vec4(f.s, f.planeDistance);
+  }
+  uniforms_ = u;
+  ubo_.upload(&uniforms_, sizeof(uniforms_));
+}
+
+void PlanetClouds::bindCommon() const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, ubo_.id());
+  glBindTextureUnit(kCloudBaseNoiseUnit, baseNoise_.id());
+  glBindTextureUnit(kCloudDetailNoiseUnit, detailNoise_.id());
+}
+
+void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, GLuint skyView) const {
+  atmosphere_.bindShared(skyView);
+  bindCommon();
+  glBindTextureUnit(kCloudDepthUnit, depth);
   marchProg_.use();
   glBindImageTexture(0, overlay, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   marchProg_.dispatchCovering(size.x, size.y);
 }
 
+void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size) const {
+  dispatchMarch(overlay, depth, size, atmosphere_.skyViewLut());
+}
+
 void PlanetClouds::dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const {
-  glProgramUniform1i(compositeProg_.id(), compositeProg_.uniform("uStride"), settings_.quality.halfResolution ? 2 : 1);
-  glBindTextureUnit(3, depth);
-  glBindTextureUnit(6, overlay);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, ubo_.id());
+  glBindTextureUnit(kCloudDepthUnit, depth);
+  glBindTextureUnit(kCloudOverlayUnit, overlay);
   compositeProg_.use();
   glBindImageTexture(0, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
   compositeProg_.dispatchCovering(size.x, size.y);
 }
 
-rg::TextureHandle PlanetClouds::addMarchPass(rg::RenderGraph& g, rg::TextureHandle depth, glm::ivec2 renderSize,
-                                             float time, float planetRadius) {
-  struct MarchData {
-    rg::TextureHandle overlay, depth;
+void PlanetClouds::dispatchShadowMap(GLuint map, int size) const {
+  bindCommon();
+  shadowProg_.use();
+  glBindImageTexture(0, map, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  shadowProg_.dispatchCovering(size, size);
+}
+
+rg::BufferHandle PlanetClouds::importParams(rg::RenderGraph& g) const {
+  return g.importBuffer("clouds.params", {sizeof(CloudUniforms)}, ubo_.id());
+}
+
+void PlanetClouds::addShadowPass(rg::RenderGraph& g, const FrameInputs& in) {
+  const int n = settings_.quality.shadowMapSize;
+  if (!in.clouds || n <= 0) return;
+  updateUniforms(in.time, in.planetRadius, in.towardSun);
+  struct ShadowData {
+    rg::TextureHandle map;
+    rg::BufferHandle params;
   };
   const auto base = g.importTexture("clouds.baseNoise", baseNoise_.desc(), baseNoise_.id());
   const auto detail = g.importTexture("clouds.detailNoise", detailNoise_.desc(), detailNoise_.id());
+  const auto params = importParams(g);
+  const auto& d = g.addPass<ShadowData>(
+      "Clouds.shadowMap",
+      [&](rg::PassBuilder& b, ShadowData& data) {
+        b.read(base, rg::Usage::Sampled);
+        b.read(detail, rg::Usage::Sampled);
+        data.params = b.read(params, rg::Usage::Uniform);
+        // Every texel is written, so the map needs no clear.
+        const auto created = b.create("clouds.shadowMap", {GL_TEXTURE_2D, GL_RGBA16F, n, n, 1, 1});
+        data.map = b.write(created, rg::Usage::StorageWrite);
+      },
+      [this](const ShadowData& data, rg::PassResources& res) {
+        dispatchShadowMap(res.texture(data.map), res.desc(data.map).width);
+      });
+  g.blackboard().add<CloudShadowData>(CloudShadowData{d.map, d.params});
+}
+
+void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize) {
+  if (!in.clouds) return;
+  updateUniforms(in.time, in.planetRadius, in.towardSun);
+  rg::Blackboard& bb = g.blackboard();
+  HdrData& hdrData = bb.get<HdrData>();
+  const rg::TextureHandle depthIn = bb.get<GBufferData>().depth;
+  AtmosphereLutData luts;
+  if (const AtmosphereLutData* published = bb.tryGet<AtmosphereLutData>()) {
+    luts = *published;
+  } else { // no sky pass this frame (tests): the atmosphere's own, last-built LUTs
+    luts.transmittance = g.importTexture("atmosphere.transmittance", {GL_TEXTURE_2D, GL_RGBA16F},
+                                         atmosphere_.transmittanceLut());
+    luts.skyView = g.importTexture("atmosphere.skyView", {GL_TEXTURE_2D, GL_RGBA16F}, atmosphere_.skyViewLut());
+  }
+  const auto base = g.importTexture("clouds.baseNoise", baseNoise_.desc(), baseNoise_.id());
+  const auto detail = g.importTexture("clouds.detailNoise", detailNoise_.desc(), detailNoise_.id());
+  const auto params = importParams(g);
   const glm::ivec2 os = overlaySize(renderSize);
+
+  struct MarchData {
+    rg::TextureHandle overlay, depth, skyView;
+  };
   const auto& m = g.addPass<MarchData>(
       "Clouds.march",
       [&](rg::PassBuilder& b, MarchData& d) {
         b.read(base, rg::Usage::Sampled);
         b.read(detail, rg::Usage::Sampled);
-        d.depth = b.read(depth, rg::Usage::Sampled);
+        b.read(params, rg::Usage::Uniform);
+        b.read(luts.transmittance, rg::Usage::Sampled);
+        d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
+        d.depth = b.read(depthIn, rg::Usage::Sampled);
         // Every texel is written (clear sky stores zero), so the overlay needs no clear.
         const auto created = b.create("clouds.overlay", {GL_TEXTURE_2D, GL_RGBA16F, os.x, os.y, 1, 1});
         d.overlay = b.write(created, rg::Usage::StorageWrite);
       },
-      [this, time, planetRadius](const MarchData& d, rg::PassResources& res) {
+      [this](const MarchData& d, rg::PassResources& res) {
         const auto& od = res.desc(d.overlay);
-        dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height}, time, planetRadius);
+        dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height}, res.texture(d.skyView));
       });
-  return m.overlay;
-}
 
-rg::TextureHandle PlanetClouds::addCompositePass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
-                                                 rg::TextureHandle overlay) {
   struct CompositeData {
     rg::TextureHandle hdr, depth, overlay;
   };
   const auto& c = g.addPass<CompositeData>(
       "Clouds.composite",
       [&](rg::PassBuilder& b, CompositeData& d) {
-        d.overlay = b.read(overlay, rg::Usage::Sampled);
-        d.depth = b.read(depth, rg::Usage::Sampled);
-        d.hdr = b.write(hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
+        b.read(params, rg::Usage::Uniform);
+        d.overlay = b.read(m.overlay, rg::Usage::Sampled);
+        d.depth = b.read(depthIn, rg::Usage::Sampled);
+        d.hdr = b.write(hdrData.hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
       },
       [this](const CompositeData& d, rg::PassResources& res) {
         const auto& hd = res.desc(d.hdr);
         dispatchComposite(res.texture(d.hdr), res.texture(d.depth), res.texture(d.overlay), {hd.width, hd.height});
       });
-  return c.hdr;
-}
-
-void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize) {
-  if (!in.clouds) return;
-  rg::Blackboard& bb = g.blackboard();
-  HdrData& hdr = bb.get<HdrData>();
-  const rg::TextureHandle depth = bb.get<GBufferData>().depth;
-  const rg::TextureHandle overlay = addMarchPass(g, depth, renderSize, in.time, in.planetRadius);
-  hdr.hdr = addCompositePass(g, hdr.hdr, depth, overlay);
+  hdrData.hdr = c.hdr;
 }
 
 } // namespace terranaut::passes

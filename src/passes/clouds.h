@@ -1,19 +1,29 @@
 // PlanetClouds: volumetric clouds in a spherical shell around the planet (spec §7), ray-marched by
 // compute into a (half-resolution) premultiplied overlay and blended over the HDR after lighting and
-// aerial perspective, before TAA. Owns the tiling noise textures, generated once at construction.
+// aerial perspective, before TAA; lit through the atmosphere's LUTs. Also the sun-view cloud shadow
+// map the deferred lighting samples (CloudShadowData). Owns the tiling noise textures (generated once
+// at construction) and the cloud parameter block (glsl/clouds/cloud_layout.glsl).
 // GL objects: create and use on the thread that owns the context.
 #pragma once
 
+#include "gl/buffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "passes/cloud_layout.h"
+#include "passes/clouds_shell.h"
 #include "passes/frame_inputs.h"
+#include "planet/world_layout.h"
 #include "render_graph/render_graph.h"
 
 #include <glm/glm.hpp>
 
 namespace terranaut::passes {
 
-// Fixed at construction (shader defines, texture sizes). llvmpipe: halfResolution, maxSteps <= 32.
+class Atmosphere;
+
+// Cost knobs (quality presets set these). lightTaps and the noise sizes are fixed at construction
+// (shader define, texture sizes); the step counts and the shadow map size may change any frame.
+// llvmpipe: halfResolution, maxSteps <= 16, shadowMapSize 64..128.
 struct CloudQuality {
   bool halfResolution = true; // march at ceil(w/2) x ceil(h/2), depth-aware upsample
   int minSteps = 16;          // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
@@ -21,56 +31,74 @@ struct CloudQuality {
   int lightTaps = 2;          // taps of the march toward the sun
   int baseNoiseSize = 64;     // RGBA8 Perlin-Worley cube
   int detailNoiseSize = 32;   // RGBA8 Worley cube
+  int shadowMapSize = 128;    // texels per side of the cloud shadow map; 0 = no cloud shadows
+  int shadowSteps = 16;       // density taps per shadow-map ray through the shell
 };
 
-// Altitudes above planetRadius. The default shell sits above the floating islands (R+7..R+9) and
-// inside the 12-unit atmosphere band, so clouds never intersect island tops and always have sky
-// behind them (spec §7: a shell above the atmosphere reads as a grey wall).
+// Altitudes above the planet radius; the defaults are the world layout (src/planet/world_layout.h).
 struct CloudSettings {
-  float baseAltitude = 9.5f;
-  float topAltitude = 11.5f;
+  float baseAltitude = planet::kCloudBaseAltitude;
+  float topAltitude = planet::kCloudTopAltitude;
   float coverage = 0.45f;     // 0 = a few wisps, ~0.5 = broken, 1 = overcast
   float extinction = 5.0f;    // per world unit at density 1
   float windSpeed = 0.35f;    // units/s along the mid-shell great circle (rotation about kCloudWindAxis)
   float baseTile = 16.0f;     // world units per repeat of the base noise
   float detailTile = 3.5f;    // world units per repeat of the detail noise
   float detailErosion = 0.35f;
-  float lightMarchLength = 0.5f;          // toward the sun, in shell thicknesses
-  glm::vec3 ambient{0.11f, 0.13f, 0.17f}; // sky light on the clouds, x sun colour * strength
+  float lightMarchLength = 0.5f; // toward the sun, in shell thicknesses
+  float cameraFadeStart = planet::kCloudCameraFadeStart; // clouds closer than this to the camera vanish
+  float cameraFadeEnd = planet::kCloudCameraFadeEnd;     // and are whole from here on
+  // Cloud shadows use the optical depth x this: forward scattering lets more light through a cloud
+  // than its extinction says (and the ground under a cloud is never black).
+  float shadowExtinctionScale = 0.35f;
+  glm::vec3 ambient{0.11f, 0.13f, 0.17f}; // sky light on the clouds, x the sun light at the sample
   CloudQuality quality;
 };
 
 class PlanetClouds {
 public:
-  explicit PlanetClouds(const gl::ShaderLoader& loader, CloudSettings settings = {});
+  // The atmosphere lights the clouds (transmittance LUT) and hazes them (sky-view LUT); it must
+  // outlive this object.
+  PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere, CloudSettings settings = {});
 
-  // Finds HdrData and GBufferData on the blackboard, adds Clouds.march + Clouds.composite and
-  // stores the renamed HDR handle back. Does nothing when in.clouds is false (--noclouds).
-  // renderSize: the G-buffer / HDR size (Renderer::size()); the graph has no desc lookup at setup.
+  // PreLighting: Clouds.shadowMap, publishing CloudShadowData for the deferred lighting. Nothing when
+  // in.clouds is false or quality.shadowMapSize is 0.
+  void addShadowPass(render_graph::RenderGraph& g, const FrameInputs& in);
+  // PostLighting: finds HdrData, GBufferData (and AtmosphereLutData when the sky pass published it),
+  // adds Clouds.march + Clouds.composite and stores the renamed HDR handle back. Nothing when
+  // in.clouds is false (--noclouds). renderSize: the G-buffer / HDR size.
   void addToGraph(render_graph::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize);
-  // The two passes on their own: the overlay is a transient RGBA16F of overlaySize(renderSize).
-  render_graph::TextureHandle addMarchPass(render_graph::RenderGraph& g, render_graph::TextureHandle depth,
-                                           glm::ivec2 renderSize, float time, float planetRadius);
-  render_graph::TextureHandle addCompositePass(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
-                                               render_graph::TextureHandle depth,
-                                               render_graph::TextureHandle overlay);
 
-  // Immediate GL (tests). The view block (binding 0) must be bound; callers issue their own barriers.
-  // planetRadius must equal the view block's cameraPos.w (it sets the wind's angular rate).
-  void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize, float time, float planetRadius) const;
+  // Immediate GL (tests, benchmarks). updateUniforms fills and uploads the parameter block for a
+  // frame; the dispatches bind it, the view block (binding 0) must be bound by the caller, and
+  // callers issue their own barriers.
+  void updateUniforms(float time, float planetRadius, glm::vec3 towardSun);
+  void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize, GLuint skyView) const;
+  void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize) const; // atmosphere's sky view
   void dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const;
+  void dispatchShadowMap(GLuint map, int size) const;
 
   glm::ivec2 overlaySize(glm::ivec2 full) const;
-  // Quality is fixed at construction; the rest may change any frame.
+  CloudShadowFrame shadowFrame(glm::vec3 towardSun, float planetRadius) const;
+  const CloudUniforms& uniforms() const { return uniforms_; }
+  GLuint uniformBuffer() const { return ubo_.id(); }
+  // lightTaps and the noise sizes stay as constructed; the rest may change any frame.
   const CloudSettings& settings() const { return settings_; }
   void setSettings(const CloudSettings& s);
   GLuint baseNoise() const { return baseNoise_.id(); }
   GLuint detailNoise() const { return detailNoise_.id(); }
 
 private:
+  void bindCommon() const;
+  void prepareFrame(const FrameInputs& in);
+  render_graph::BufferHandle importParams(render_graph::RenderGraph& g) const;
+
   CloudSettings settings_;
-  gl::Program marchProg_, compositeProg_;
+  const Atmosphere& atmosphere_;
+  gl::Program marchProg_, compositeProg_, shadowProg_;
   gl::Texture baseNoise_, detailNoise_;
+  gl::Buffer ubo_;
+  CloudUniforms uniforms_{};
 };
 
 } // namespace terranaut::passes

@@ -45,4 +45,19 @@ glm::mat3 cloudNoiseFrame(float time, float windSpeed, float windRadius) {
   return glm::mat3_cast(fixed * glm::inverse(wind));
 }
 
+CloudShadowFrame cloudShadowFrame(glm::vec3 towardSun, float extent, float planeDistance) {
+  const glm::vec3 s = glm::normalize(towardSun);
+  // The world axis least aligned with the sun: the basis never degenerates. Its switch rotates the
+  // square, which is harmless because the map is rebuilt every frame.
+  const glm::vec3 a = glm::abs(s);
+  const glm::vec3 ref = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0) : a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 u = glm::normalize(glm::cross(ref, s));
+  return {u, glm::cross(s, u), s, extent, planeDistance};
+}
+
+float cloudShadowTransmittance(const CloudShadowTexel& t, const CloudShadowFrame& f, glm::vec3 p) {
+  const float od = std::clamp(t.meanExtinction * (t.front - glm::dot(p, f.s)), 0.0f, t.opticalDepth);
+  return std::exp(-od);
+}
+
 } // namespace terranaut::passes

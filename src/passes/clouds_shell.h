@@ -33,4 +33,21 @@ int cloudStepCount(float span, float thickness, int minSteps, int maxSteps);
 inline constexpr glm::vec3 kCloudWindAxis{0.28f, 0.94f, -0.19f}; // normalised in cloudNoiseFrame
 glm::mat3 cloudNoiseFrame(float time, float windSpeed, float windRadius);
 
+// The cloud shadow map's frame: an orthographic square of half side `extent` centred on the planet,
+// seen along -towardSun from a plane `planeDistance` above the centre. u, v span the square,
+// s = towardSun; a world point p maps to uv = (dot(p, u), dot(p, v)) / (2 extent) + 0.5.
+struct CloudShadowFrame {
+  glm::vec3 u, v, s;
+  float extent, planeDistance;
+};
+CloudShadowFrame cloudShadowFrame(glm::vec3 towardSun, float extent, float planeDistance);
+
+// One Beer-shadow-map texel (glsl/clouds/shadow_map.comp.glsl): front = height along s where the
+// cloud starts, meanExtinction over the cloudy part, opticalDepth in total. Transmittance toward the
+// sun at p; the CPU twin of glsl/clouds/shadow_sample.glsl without the filtering.
+struct CloudShadowTexel {
+  float front = 0.0f, meanExtinction = 0.0f, opticalDepth = 0.0f;
+};
+float cloudShadowTransmittance(const CloudShadowTexel& t, const CloudShadowFrame& f, glm::vec3 p);
+
 } // namespace terranaut::passes

@@ -1,6 +1,8 @@
 // DeferredLightingPass: one 8x8-workgroup compute dispatch over the render target.
 #include "passes/lighting_pass.h"
 
+#include "passes/cloud_layout.h"
+
 #include <array>
 #include <cmath>
 #include <vector>
@@ -39,12 +41,23 @@ gl::Texture makeApproxBrdfLut() {
   t.upload(0, GL_RG, GL_FLOAT, rg.data());
   return t;
 }
+
+const CloudUniforms kNoCloudParams{}; // shadowU.w = 0: cloudShadowTransmittance() returns 1
+
+gl::Texture makeNoCloudShadow() {
+  gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1}, "lighting.noCloudShadow");
+  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  t.upload(0, GL_RGBA, GL_FLOAT, zero);
+  return t;
+}
 } // namespace
 
 DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader)
     : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl")),
       fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")), fallbackLut_(makeApproxBrdfLut()),
+      noCloudShadow_(makeNoCloudShadow()),
+      noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams, "lighting.noCloudParams"}),
       shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},
                      "lighting.shadowCompare"),
       cubeSampler_({GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "lighting.cube"),
@@ -65,7 +78,8 @@ IblTextures DeferredLightingPass::fallbackIbl() const {
 void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, glm::vec3 skyColor) {
   struct Data {
     GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr;
+    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow;
+    rg::BufferHandle cloudParams;
     bool writeSky = true;
   };
   rg::Blackboard& bb = graph.blackboard();
@@ -86,6 +100,14 @@ void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, g
     iblData.intensity = ibl.intensity;
   }
 
+  CloudShadowData clouds;
+  if (const CloudShadowData* published = bb.tryGet<CloudShadowData>()) {
+    clouds = *published;
+  } else {
+    clouds.map = graph.importTexture("lighting.noCloudShadow", noCloudShadow_.desc(), noCloudShadow_.id());
+    clouds.params = graph.importBuffer("lighting.noCloudParams", {sizeof(CloudUniforms)}, noCloudParams_.id());
+  }
+
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
@@ -99,6 +121,8 @@ void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, g
         data.irradiance = b.read(iblData.irradiance, rg::Usage::Sampled);
         data.prefiltered = b.read(iblData.prefiltered, rg::Usage::Sampled);
         data.lut = b.read(iblData.brdfLut, rg::Usage::Sampled);
+        data.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
+        data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
         rg::TextureHandle hdr;
         if (const HdrData* sky = bb.tryGet<HdrData>(); sky && sky->skyWritten) {
           hdr = sky->hdr;
@@ -120,6 +144,9 @@ void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, g
         glBindSampler(6, cubeSampler_.id());
         glBindSampler(7, cubeSampler_.id());
         glBindSampler(8, linearSampler_.id());
+        glBindTextureUnit(kCloudShadowUnit, res.texture(data.cloudShadow));
+        glBindSampler(kCloudShadowUnit, linearSampler_.id());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, res.buffer(data.cloudParams));
         glUniform1i(program_.uniform("uWriteSky"), data.writeSky ? 1 : 0);
         glUniform3f(program_.uniform("uSkyColor"), skyColor.x, skyColor.y, skyColor.z);
         glUniform1f(program_.uniform("uPrefilteredMaxMip"), static_cast<float>(mips - 1));
@@ -128,6 +155,7 @@ void DeferredLightingPass::addToGraph(rg::RenderGraph& graph, glm::ivec2 size, g
         glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         program_.dispatchCovering(desc.width, desc.height);
         for (GLuint unit = 4; unit < 9; ++unit) glBindSampler(unit, 0);
+        glBindSampler(kCloudShadowUnit, 0);
       });
   bb.add<HdrData>(HdrData{d.hdr, true});
 }

@@ -1,6 +1,7 @@
 // DeferredLightingPass: compute pass turning the G-buffer, cascaded shadows, AO and the IBL maps
 // into the HDR target. IBL comes from DynamicSky (the sky helper) or constant fallbacks made here.
 #pragma once
+#include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/texture.h"
@@ -25,13 +26,14 @@ public:
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;
 
-  // Reads GBufferData, ShadowData, AoData, IblData if published (else ibl()), and HdrData when a sky
-  // pass published one; publishes HdrData.
+  // Reads GBufferData, ShadowData, AoData, IblData if published (else ibl()), CloudShadowData if
+  // published (else no cloud shadows), and HdrData when a sky pass published one; publishes HdrData.
   void addToGraph(rg::RenderGraph& graph, glm::ivec2 size, glm::vec3 skyColor);
 
 private:
   gl::Program program_;
-  gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_;
+  gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_, noCloudShadow_;
+  gl::Buffer noCloudParams_; // zero cloud block: cShadowU.w = 0 reads as "no cloud shadow map"
   gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;
   IblTextures ibl_;
 };

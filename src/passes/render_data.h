@@ -33,6 +33,20 @@ struct HdrData {
   bool skyWritten = false;
 };
 
+// Cloud shadow map (PlanetClouds::addShadowPass): RGBA16F Beer shadow map seen from the sun, and the
+// cloud parameter block holding its frame (glsl/clouds/shadow_sample.glsl). Lighting binds a
+// no-shadow fallback when absent.
+struct CloudShadowData {
+  rg::TextureHandle map;
+  rg::BufferHandle params;
+};
+
+// The atmosphere's LUTs as this frame's handles (Atmosphere::addSkyPass publishes them), for passes
+// lit or hazed through the atmosphere after the sky (the clouds).
+struct AtmosphereLutData {
+  rg::TextureHandle transmittance, multiScat, skyView;
+};
+
 // The sky pass's own output for the `sky` debug view (optional).
 struct SkyData {
   rg::TextureHandle sky;

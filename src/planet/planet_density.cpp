@@ -3,6 +3,7 @@
 #include "planet/planet_density.h"
 
 #include "planet/noise.h"
+#include "planet/world_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,8 @@ constexpr float kHillFrequency = 0.11f;
 constexpr float kMountainAmplitude = 6.5f;
 constexpr float kMountainFrequency = 0.075f;
 constexpr float kMountainMaskFrequency = 0.05f;
-constexpr float kShellInner = kPlanetRadius + 6.0f;
-constexpr float kShellOuter = kPlanetRadius + 10.0f;
+constexpr float kShellInner = kPlanetRadius + kIslandShellInnerAltitude;
+constexpr float kShellOuter = kPlanetRadius + kIslandShellOuterAltitude;
 constexpr float kShellFade = 1.0f;
 constexpr float kIslandMass = 20.0f;
 constexpr float kIslandThickness = 1.6f;

@@ -1,9 +1,10 @@
 // PlanetClouds costs on the headless context: noise generation (start-up) and the per-frame march +
-// composite at a given size and quality. Wall-clocked with glFinish on both sides (llvmpipe's timer
-// queries lie). Args: width, height, halfResolution, maxSteps.
+// composite at a given size and quality, and the cloud shadow map at a given size and step count.
+// Wall-clocked with glFinish on both sides (llvmpipe's timer queries lie).
 #include "gl/buffer.h"
 #include "terranaut_paths.h"
 #include "gl/shader_loader.h"
+#include "passes/atmosphere.h"
 #include "passes/clouds.h"
 #include "passes/frame_inputs.h"
 #include "platform/gl_context.h"
@@ -23,11 +24,13 @@ using namespace terranaut;
 void BM_CloudNoiseGeneration(benchmark::State& state) {
   if (!bench::glContext()) return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
-  bench::timeFinished(state, [&] { passes::PlanetClouds clouds(loader); });
+  passes::Atmosphere atm(loader);
+  bench::timeFinished(state, [&] { passes::PlanetClouds clouds(loader, atm); });
 }
 BENCHMARK(BM_CloudNoiseGeneration)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Camera on the surface looking 20 degrees above the horizon: about half the screen is cloud shell.
+// Args: width, height, halfResolution, maxSteps.
 void BM_CloudFrame(benchmark::State& state) {
   if (!bench::glContext()) return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
@@ -36,7 +39,9 @@ void BM_CloudFrame(benchmark::State& state) {
   s.quality.halfResolution = state.range(2) != 0;
   s.quality.maxSteps = static_cast<int>(state.range(3));
   s.quality.minSteps = std::min(s.quality.minSteps, s.quality.maxSteps);
-  passes::PlanetClouds clouds(loader, s);
+  passes::Atmosphere atm(loader);
+  atm.updateLutsIfDirty();
+  passes::PlanetClouds clouds(loader, atm, s);
   gl::Texture hdr({GL_TEXTURE_2D, GL_RGBA16F, w, h}, "bench.hdr");
   gl::Texture depth({GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, w, h}, "bench.depth");
   const glm::ivec2 os = clouds.overlaySize({w, h});
@@ -54,7 +59,8 @@ void BM_CloudFrame(benchmark::State& state) {
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo.id());
   float time = 0.0f;
   bench::timeFinished(state, [&] {
-    clouds.dispatchMarch(overlay.id(), depth.id(), os, time += 1.0f / 60.0f, 20.0f);
+    clouds.updateUniforms(time += 1.0f / 60.0f, 20.0f, glm::vec3(v.towardSun));
+    clouds.dispatchMarch(overlay.id(), depth.id(), os);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     clouds.dispatchComposite(hdr.id(), depth.id(), overlay.id(), {w, h});
   });
@@ -66,5 +72,25 @@ BENCHMARK(BM_CloudFrame)
     ->Args({640, 360, 0, 64})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+
+// The sun-view cloud shadow map (the deferred lighting samples it). Args: map size, steps per ray.
+void BM_CloudShadowMap(benchmark::State& state) {
+  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
+  passes::CloudSettings s;
+  const int n = static_cast<int>(state.range(0));
+  s.quality.shadowMapSize = n;
+  s.quality.shadowSteps = static_cast<int>(state.range(1));
+  passes::Atmosphere atm(loader);
+  passes::PlanetClouds clouds(loader, atm, s);
+  gl::Texture map({GL_TEXTURE_2D, GL_RGBA16F, n, n}, "bench.cloudShadow");
+  const glm::vec3 sun = glm::normalize(glm::vec3(0.43f, 0.9f, 0.0f));
+  float time = 0.0f;
+  bench::timeFinished(state, [&] {
+    clouds.updateUniforms(time += 1.0f / 60.0f, 20.0f, sun);
+    clouds.dispatchShadowMap(map.id(), n);
+  });
+}
+BENCHMARK(BM_CloudShadowMap)->Args({128, 16})->Args({64, 12})->Args({256, 24})->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -1,0 +1,25 @@
+// Cloud parameter block and texture units shared by the march, the shadow map and the deferred
+// lighting's cloud-shadow lookup. Mirror: src/passes/cloud_layout.h (static_asserts on offsets).
+#ifndef CLOUDS_CLOUD_LAYOUT_GLSL
+#define CLOUDS_CLOUD_LAYOUT_GLSL
+
+#define CLOUD_UBO_BINDING 3
+#define CLOUD_DEPTH_UNIT 3
+#define CLOUD_BASE_NOISE_UNIT 4
+#define CLOUD_DETAIL_NOISE_UNIT 5
+#define CLOUD_OVERLAY_UNIT 6
+#define CLOUD_SHADOW_UNIT 9 // the lighting's units 0..8 are the G-buffer, AO, shadows and IBL
+
+layout(std140, binding = CLOUD_UBO_BINDING) uniform CloudBlock {
+  mat4 cNoiseFrame; // upper 3x3: world -> wind-advected noise frame (clouds_shell.h: cloudNoiseFrame)
+  vec4 cShell;      // inner radius, outer radius, coverage, extinction per unit at density 1
+  vec4 cNoise;      // base frequency (1/tile), detail frequency, detail erosion, light march length (thicknesses)
+  vec4 cFade;       // camera fade start, end (units from the camera), shadow extinction scale, unused
+  vec4 cAmbient;    // rgb sky light on the clouds (x sun light), w unused
+  ivec4 cSteps;     // march min steps, max steps, overlay stride (1 or 2), shadow-map steps
+  vec4 cShadowU;    // cloud shadow map frame: xyz unit axis, w = 1 / (2 * extent); w = 0: no map
+  vec4 cShadowV;    // xyz unit axis, w unused
+  vec4 cShadowS;    // xyz unit vector toward the sun, w = distance of the map plane from the centre
+};
+
+#endif
