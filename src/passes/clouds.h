@@ -50,7 +50,7 @@ struct CloudSettings {
   float cameraFadeEnd = planet::kCloudCameraFadeEnd;     // and are whole from here on
   // Cloud shadows use the optical depth x this: forward scattering lets more light through a cloud
   // than its extinction says (and the ground under a cloud is never black).
-  float shadowExtinctionScale = 0.35f;
+  float shadowExtinctionScale = 0.5f;
   glm::vec3 ambient{0.11f, 0.13f, 0.17f}; // sky light on the clouds, x the sun light at the sample
   CloudQuality quality;
 };
