@@ -337,7 +337,7 @@ TEST(Clouds, GoldenSurfaceViews) {
     float coverage;
   } views[] = {{"clouds_horizon", {0.0f, 0.08f, 1.0f}, 0.38f},  // the game's coverage: no grey wall
                {"clouds_zenith", {0.0f, 1.0f, 0.001f}, 0.38f},  // a cloudy view
-               {"clouds_clear", {0.0f, 0.45f, 1.0f}, 0.08f}};   // a clear day: a few wisps
+               {"clouds_clear", {0.0f, 0.45f, 1.0f}, 0.15f}};   // a clear day: a few wisps
   for (const auto& v : views) {
     CloudSettings cs = clouds.settings();
     cs.coverage = v.coverage;
