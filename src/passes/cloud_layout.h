@@ -24,7 +24,7 @@ struct alignas(16) CloudUniforms {
   glm::ivec4 steps;     // min, max, stride, shadow steps
   glm::vec4 shadowU;    // xyz axis, w = 1 / (2 extent) (0 = no map)
   glm::vec4 shadowV;
-  glm::vec4 shadowS;    // xyz toward the sun, w = plane distance
+  glm::vec4 shadowS; // xyz toward the sun, w = plane distance
 };
 static_assert(sizeof(CloudUniforms) == 64 + 8 * 16);
 static_assert(offsetof(CloudUniforms, shell) == 64);

@@ -27,10 +27,12 @@ void generate(const gl::Program& prog, const gl::Texture& tex) {
 }
 } // namespace
 
-PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere, CloudSettings settings)
+PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere,
+                           CloudSettings settings)
     : settings_(settings), atmosphere_(atmosphere),
-      marchProg_(gl::Program::compute(loader, "clouds/march.comp.glsl",
-                                      {"LIGHT_TAPS " + std::to_string(std::max(1, settings.quality.lightTaps))})),
+      marchProg_(
+          gl::Program::compute(loader, "clouds/march.comp.glsl",
+                               {"LIGHT_TAPS " + std::to_string(std::max(1, settings.quality.lightTaps))})),
       compositeProg_(gl::Program::compute(loader, "clouds/composite.comp.glsl")),
       shadowProg_(gl::Program::compute(loader, "clouds/shadow_map.comp.glsl")),
       baseNoise_(noiseCube(settings.quality.baseNoiseSize, "clouds.baseNoise")),
@@ -73,7 +75,8 @@ void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towa
   u.noise = {1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, s.lightMarchLength};
   u.fade = {s.cameraFadeStart, s.cameraFadeEnd, s.shadowExtinctionScale, 0.0f};
   u.ambient = glm::vec4(s.ambient, 0.0f);
-  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.halfResolution ? 2 : 1, std::max(1, q.shadowSteps)};
+  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.halfResolution ? 2 : 1,
+             std::max(1, q.shadowSteps)};
   if (q.shadowMapSize > 0) {
     const CloudShadowFrame f = shadowFrame(towardSun, planetRadius);
     u.shadowU = glm::vec4(f.u, 0.5f / f.extent);
@@ -125,7 +128,8 @@ rg::BufferHandle PlanetClouds::importParams(rg::RenderGraph& g) const {
 
 void PlanetClouds::addShadowPass(rg::RenderGraph& g, const FrameInputs& in) {
   const int n = settings_.quality.shadowMapSize;
-  if (!in.clouds || n <= 0) return;
+  if (!in.clouds || n <= 0)
+    return;
   updateUniforms(in.time, in.planetRadius, in.towardSun);
   struct ShadowData {
     rg::TextureHandle map;
@@ -151,7 +155,8 @@ void PlanetClouds::addShadowPass(rg::RenderGraph& g, const FrameInputs& in) {
 }
 
 void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize) {
-  if (!in.clouds) return;
+  if (!in.clouds)
+    return;
   updateUniforms(in.time, in.planetRadius, in.towardSun);
   rg::Blackboard& bb = g.blackboard();
   HdrData& hdrData = bb.get<HdrData>();
@@ -162,7 +167,8 @@ void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::iv
   } else { // no sky pass this frame (tests): the atmosphere's own, last-built LUTs
     luts.transmittance = g.importTexture("atmosphere.transmittance", {GL_TEXTURE_2D, GL_RGBA16F},
                                          atmosphere_.transmittanceLut());
-    luts.skyView = g.importTexture("atmosphere.skyView", {GL_TEXTURE_2D, GL_RGBA16F}, atmosphere_.skyViewLut());
+    luts.skyView =
+        g.importTexture("atmosphere.skyView", {GL_TEXTURE_2D, GL_RGBA16F}, atmosphere_.skyViewLut());
   }
   const auto base = g.importTexture("clouds.baseNoise", baseNoise_.desc(), baseNoise_.id());
   const auto detail = g.importTexture("clouds.detailNoise", detailNoise_.desc(), detailNoise_.id());
@@ -187,7 +193,8 @@ void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::iv
       },
       [this](const MarchData& d, rg::PassResources& res) {
         const auto& od = res.desc(d.overlay);
-        dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height}, res.texture(d.skyView));
+        dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height},
+                      res.texture(d.skyView));
       });
 
   struct CompositeData {
@@ -203,7 +210,8 @@ void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::iv
       },
       [this](const CompositeData& d, rg::PassResources& res) {
         const auto& hd = res.desc(d.hdr);
-        dispatchComposite(res.texture(d.hdr), res.texture(d.depth), res.texture(d.overlay), {hd.width, hd.height});
+        dispatchComposite(res.texture(d.hdr), res.texture(d.depth), res.texture(d.overlay),
+                          {hd.width, hd.height});
       });
   hdrData.hdr = c.hdr;
 }

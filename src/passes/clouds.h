@@ -28,29 +28,29 @@ struct CloudQuality {
   bool halfResolution = true; // march at ceil(w/2) x ceil(h/2), depth-aware upsample
   int minSteps = 16;          // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
   int maxSteps = 64;
-  int lightTaps = 2;          // taps of the march toward the sun
-  int baseNoiseSize = 64;     // RGBA8 Perlin-Worley cube
-  int detailNoiseSize = 32;   // RGBA8 Worley cube
-  int shadowMapSize = 128;    // texels per side of the cloud shadow map; 0 = no cloud shadows
-  int shadowSteps = 16;       // density taps per shadow-map ray through the shell
+  int lightTaps = 2;        // taps of the march toward the sun
+  int baseNoiseSize = 64;   // RGBA8 Perlin-Worley cube
+  int detailNoiseSize = 32; // RGBA8 Worley cube
+  int shadowMapSize = 128;  // texels per side of the cloud shadow map; 0 = no cloud shadows
+  int shadowSteps = 16;     // density taps per shadow-map ray through the shell
 };
 
 // Altitudes above the planet radius; the defaults are the world layout (src/planet/world_layout.h).
 struct CloudSettings {
   float baseAltitude = planet::kCloudBaseAltitude;
   float topAltitude = planet::kCloudTopAltitude;
-  float coverage = 0.45f;     // 0 = a few wisps, ~0.5 = broken, 1 = overcast
-  float extinction = 5.0f;    // per world unit at density 1
-  float windSpeed = 0.35f;    // units/s along the mid-shell great circle (rotation about kCloudWindAxis)
-  float baseTile = 16.0f;     // world units per repeat of the base noise
-  float detailTile = 3.5f;    // world units per repeat of the detail noise
+  float coverage = 0.45f;  // 0 = a few wisps, ~0.5 = broken, 1 = overcast
+  float extinction = 5.0f; // per world unit at density 1
+  float windSpeed = 0.35f; // units/s along the mid-shell great circle (rotation about kCloudWindAxis)
+  float baseTile = 16.0f;  // world units per repeat of the base noise
+  float detailTile = 3.5f; // world units per repeat of the detail noise
   float detailErosion = 0.35f;
-  float lightMarchLength = 0.5f; // toward the sun, in shell thicknesses
+  float lightMarchLength = 0.5f;                         // toward the sun, in shell thicknesses
   float cameraFadeStart = planet::kCloudCameraFadeStart; // clouds closer than this to the camera vanish
   float cameraFadeEnd = planet::kCloudCameraFadeEnd;     // and are whole from here on
   // Cloud shadows use the optical depth x this: forward scattering lets more light through a cloud
   // than its extinction says (and the ground under a cloud is never black).
-  float shadowExtinctionScale = 0.5f;
+  float shadowExtinctionScale = 0.35f;
   glm::vec3 ambient{0.11f, 0.13f, 0.17f}; // sky light on the clouds, x the sun light at the sample
   CloudQuality quality;
 };

@@ -14,7 +14,8 @@ glm::vec2 sphereRange(glm::vec3 ro, glm::vec3 rd, float r) {
   const float b = glm::dot(ro, rd);
   const float c = glm::dot(ro, ro) - r * r;
   const float disc = b * b - c;
-  if (disc < 0.0f) return {1.0f, -1.0f};
+  if (disc < 0.0f)
+    return {1.0f, -1.0f};
   const float q = std::sqrt(disc);
   return {-b - q, -b + q};
 }
@@ -25,9 +26,12 @@ ShellRange shellRange(glm::vec3 ro, glm::vec3 rd, float rInner, float rOuter) {
   const glm::vec2 inner = sphereRange(ro, rd, rInner);
   const glm::vec2 outer = sphereRange(ro, rd, rOuter);
   const bool innerAhead = inner.x <= inner.y && inner.x > 0.0f;
-  if (r < rInner) return {inner.y, outer.y};
-  if (r <= rOuter) return {0.0f, innerAhead ? std::min(inner.x, outer.y) : outer.y};
-  if (outer.x > outer.y || outer.x < 0.0f) return {};
+  if (r < rInner)
+    return {inner.y, outer.y};
+  if (r <= rOuter)
+    return {0.0f, innerAhead ? std::min(inner.x, outer.y) : outer.y};
+  if (outer.x > outer.y || outer.x < 0.0f)
+    return {};
   return {outer.x, innerAhead ? inner.x : outer.y};
 }
 
@@ -50,7 +54,9 @@ CloudShadowFrame cloudShadowFrame(glm::vec3 towardSun, float extent, float plane
   // The world axis least aligned with the sun: the basis never degenerates. Its switch rotates the
   // square, which is harmless because the map is rebuilt every frame.
   const glm::vec3 a = glm::abs(s);
-  const glm::vec3 ref = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0) : a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 ref = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
+                        : a.y <= a.z             ? glm::vec3(0, 1, 0)
+                                                 : glm::vec3(0, 0, 1);
   const glm::vec3 u = glm::normalize(glm::cross(ref, s));
   return {u, glm::cross(s, u), s, extent, planeDistance};
 }

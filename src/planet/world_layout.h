@@ -40,7 +40,8 @@ inline constexpr float kAtmosphereHeight = 26.0f;
 inline constexpr float kAtmosphereEarthKm = 40.0f * kAtmosphereHeight / 12.0f;
 
 static_assert(kIslandShellOuterAltitude < kTerrainTopAltitude);
-static_assert(kTerrainTopAltitude + 4.9f <= kCameraCeilingAltitude, "default camera framing on an island top");
+static_assert(kTerrainTopAltitude + 4.9f <= kCameraCeilingAltitude,
+              "default camera framing on an island top");
 static_assert(kCameraCeilingAltitude + 1.0f < kCloudBaseAltitude, "clear air above the camera");
 static_assert(kCloudTopAltitude < kAtmosphereHeight, "clouds inside the atmosphere");
 static_assert(kCloudCameraFadeStart < kCloudCameraFadeEnd);
@@ -54,7 +55,8 @@ inline constexpr float kCloudTopRadius = kPlanetRadius + kCloudTopAltitude;
 inline float distanceToRadius(glm::vec3 from, glm::vec3 dir, float radius) {
   const float b = glm::dot(from, dir);
   const float c = glm::dot(from, from) - radius * radius;
-  if (c > 0.0f) return std::numeric_limits<float>::infinity();
+  if (c > 0.0f)
+    return std::numeric_limits<float>::infinity();
   return -b + std::sqrt(std::max(b * b - c, 0.0f));
 }
 

@@ -2,12 +2,12 @@
 // composite at a given size and quality, and the cloud shadow map at a given size and step count.
 // Wall-clocked with glFinish on both sides (llvmpipe's timer queries lie).
 #include "gl/buffer.h"
-#include "terranaut_paths.h"
 #include "gl/shader_loader.h"
 #include "passes/atmosphere.h"
 #include "passes/clouds.h"
 #include "passes/frame_inputs.h"
 #include "platform/gl_context.h"
+#include "terranaut_paths.h"
 
 #include "bench/bench_gl.h"
 
@@ -22,7 +22,8 @@ namespace {
 using namespace terranaut;
 
 void BM_CloudNoiseGeneration(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   passes::Atmosphere atm(loader);
   bench::timeFinished(state, [&] { passes::PlanetClouds clouds(loader, atm); });
@@ -32,7 +33,8 @@ BENCHMARK(BM_CloudNoiseGeneration)->UseManualTime()->Unit(benchmark::kMillisecon
 // Camera on the surface looking 20 degrees above the horizon: about half the screen is cloud shell.
 // Args: width, height, halfResolution, maxSteps.
 void BM_CloudFrame(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   passes::CloudSettings s;
@@ -75,7 +77,8 @@ BENCHMARK(BM_CloudFrame)
 
 // The sun-view cloud shadow map (the deferred lighting samples it). Args: map size, steps per ray.
 void BM_CloudShadowMap(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   passes::CloudSettings s;
   const int n = static_cast<int>(state.range(0));
@@ -91,6 +94,11 @@ void BM_CloudShadowMap(benchmark::State& state) {
     clouds.dispatchShadowMap(map.id(), n);
   });
 }
-BENCHMARK(BM_CloudShadowMap)->Args({128, 16})->Args({64, 12})->Args({256, 24})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloudShadowMap)
+    ->Args({128, 16})
+    ->Args({64, 12})
+    ->Args({256, 24})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -33,29 +33,36 @@ void run(Simulation& sim, int frames, const std::function<platform::InputState(i
   }
 }
 
-platform::InputState idle(int) { return {}; }
+platform::InputState idle(int) {
+  return {};
+}
 platform::InputState lookDownZoomedOut(int f) {
   platform::InputState in;
-  if (f == 0) in.wheel = -12.0f, in.mouseDelta = {0.0f, 600.0f};
+  if (f == 0)
+    in.wheel = -12.0f, in.mouseDelta = {0.0f, 600.0f};
   return in;
 }
 platform::InputState lookUp(int f) {
   platform::InputState in;
-  if (f == 0) in.mouseDelta = {0.0f, -600.0f};
+  if (f == 0)
+    in.mouseDelta = {0.0f, -600.0f};
   return in;
 }
 platform::InputState walkAndRun(int f) {
   platform::InputState in;
   in.keysDown[GLFW_KEY_W] = true;
   in.keysDown[GLFW_KEY_LEFT_SHIFT] = f > 60;
-  if (f == 0) in.wheel = -12.0f; // zoomed all the way out
-  if (f % 90 == 45) in.mouseDelta = {150.0f, 60.0f};
+  if (f == 0)
+    in.wheel = -12.0f; // zoomed all the way out
+  if (f % 90 == 45)
+    in.mouseDelta = {150.0f, 60.0f};
   return in;
 }
 platform::InputState jumpZoomedOut(int f) {
   platform::InputState in = lookDownZoomedOut(f);
   in.keysDown[GLFW_KEY_W] = f > 20;
-  if (f % 40 == 10) in.keysDown[GLFW_KEY_SPACE] = true, in.keysPressed[GLFW_KEY_SPACE] = true;
+  if (f % 40 == 10)
+    in.keysDown[GLFW_KEY_SPACE] = true, in.keysPressed[GLFW_KEY_SPACE] = true;
   return in;
 }
 
@@ -78,7 +85,8 @@ void findPeakAndIsland(const PlanetDensity& d, glm::vec3& peak, glm::vec3& islan
   for (int i = 0; i < 2000; ++i) {
     const glm::vec3 dir = fibonacci(i, 2000);
     const float r = groundRadius(d, dir);
-    if (r > peakR) peakR = r, peak = dir;
+    if (r > peakR)
+      peakR = r, peak = dir;
     const float shellInner = planet::kPlanetRadius + planet::kIslandShellInnerAltitude;
     if (r > shellInner && r > bestIsland && d.sampleDensity(dir * (shellInner - 0.5f)) > 0.0f) {
       bestIsland = r;
@@ -117,9 +125,10 @@ TEST(CloudsCamera, NoScriptedViewPutsTheCameraInsideTheCloudShell) {
     }
     std::printf("[ seed %llu ] frames %d, camera inside the cloud shell %d, highest camera radius %.2f "
                 "(cloud base %.1f, ceiling %.1f)\n",
-                static_cast<unsigned long long>(seed), t.frames, t.inShell, t.maxRadius, planet::kCloudBaseRadius,
-                planet::kCameraCeilingRadius);
-    total.frames += t.frames, total.inShell += t.inShell, total.maxRadius = std::max(total.maxRadius, t.maxRadius);
+                static_cast<unsigned long long>(seed), t.frames, t.inShell, t.maxRadius,
+                planet::kCloudBaseRadius, planet::kCameraCeilingRadius);
+    total.frames += t.frames, total.inShell += t.inShell,
+        total.maxRadius = std::max(total.maxRadius, t.maxRadius);
   }
   EXPECT_GT(islands, 0) << "no island found: the island view proves nothing";
   EXPECT_EQ(total.inShell, 0) << "of " << total.frames << " frames";
@@ -141,7 +150,8 @@ TEST(CloudsCamera, GeneratedReliefStaysUnderTheLayoutsTerrainTop) {
 TEST(CloudsCamera, CeilingPullsTheCameraInAlongItsRayAndIgnoresATargetAboveIt) {
   // distanceToRadius: from r = 30 straight out to the 36 sphere is 6; sideways, Pythagoras.
   EXPECT_NEAR(planet::distanceToRadius({0, 30, 0}, {0, 1, 0}, 36.0f), 6.0f, 1e-4f);
-  EXPECT_NEAR(planet::distanceToRadius({0, 30, 0}, {1, 0, 0}, 36.0f), std::sqrt(36.0f * 36.0f - 900.0f), 1e-3f);
+  EXPECT_NEAR(planet::distanceToRadius({0, 30, 0}, {1, 0, 0}, 36.0f), std::sqrt(36.0f * 36.0f - 900.0f),
+              1e-3f);
   EXPECT_TRUE(std::isinf(planet::distanceToRadius({0, 40, 0}, {0, 1, 0}, 36.0f)));
 }
 

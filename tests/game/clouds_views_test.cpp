@@ -22,14 +22,15 @@ Image render(const std::string& view, int frames, const std::string& extra) {
   fs::create_directories(dir);
   std::string tag = extra;
   for (char& c : tag)
-    if (c == ' ' || c == '-') c = '_';
+    if (c == ' ' || c == '-')
+      c = '_';
   const fs::path png = dir / (view + tag + ".png");
   std::string log;
   const std::string script = (tt::sourceDir() / "tests/data/scripts" / ("clouds_" + view + ".txt")).string();
-  const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 160x90 --nohud --frames " +
-                                    std::to_string(frames) + " --script " + script + " " + extra +
-                                    " --screenshot " + png.string(),
-                                &log);
+  const int rc = tt::runCommand(
+      tt::terranautBinary() + " --headless --backend egl --size 160x90 --nohud --frames " +
+          std::to_string(frames) + " --script " + script + " " + extra + " --screenshot " + png.string(),
+      &log);
   EXPECT_EQ(rc, 0) << log;
   auto img = terranaut::app::readPng(png);
   EXPECT_TRUE(img) << png;
@@ -55,13 +56,17 @@ MaskedDiff compare(const Image& a, const Image& b, const Image& depth) {
   const double c1 = std::pow(0.01 * 255.0, 2.0), c2 = std::pow(0.03 * 255.0, 2.0);
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
-      if (depth.pixel(x, y)[0] < 128) continue;
+      if (depth.pixel(x, y)[0] < 128)
+        continue;
       ++m.pixels;
-      for (int c = 0; c < 3; ++c) sum += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c]));
-      if (x < 3 || y < 3 || x >= a.width - 3 || y >= a.height - 3) continue;
+      for (int c = 0; c < 3; ++c)
+        sum += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c]));
+      if (x < 3 || y < 3 || x >= a.width - 3 || y >= a.height - 3)
+        continue;
       double ma = 0, mb = 0, va = 0, vb = 0, cov = 0;
       for (int dy = -3; dy <= 3; ++dy)
-        for (int dx = -3; dx <= 3; ++dx) ma += luma(a, x + dx, y + dy), mb += luma(b, x + dx, y + dy);
+        for (int dx = -3; dx <= 3; ++dx)
+          ma += luma(a, x + dx, y + dy), mb += luma(b, x + dx, y + dy);
       ma /= 49.0, mb /= 49.0;
       for (int dy = -3; dy <= 3; ++dy)
         for (int dx = -3; dx <= 3; ++dx) {
@@ -72,8 +77,10 @@ MaskedDiff compare(const Image& a, const Image& b, const Image& depth) {
       ssimSum += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
       ++windows;
     }
-  if (m.pixels) m.meanAbs = sum / (3.0 * m.pixels);
-  if (windows) m.ssim = ssimSum / windows;
+  if (m.pixels)
+    m.meanAbs = sum / (3.0 * m.pixels);
+  if (windows)
+    m.ssim = ssimSum / windows;
   return m;
 }
 

@@ -4,13 +4,13 @@
 #include "common/gl_test_context.h"
 #include "common/golden.h"
 #include "gl/debug_output.h"
+#include "lighting_scene.h"
 #include "passes/atmosphere.h"
 #include "passes/clouds.h"
 #include "passes/clouds_shell.h"
 #include "passes/render_data.h"
 #include "planet/world_layout.h"
 #include "render_graph/gl_backend.h"
-#include "lighting_scene.h"
 #include "sky_test_util.h"
 
 #include <gtest/gtest.h>
@@ -70,7 +70,8 @@ Targets makeTargets(int w, int h, const std::vector<float>& depth, glm::vec4 col
 }
 
 // The game's order in one graph: HDR target -> (optional sky) -> clouds via addToGraph.
-std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scene& s, Targets& t, FrameInputs in) {
+std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scene& s, Targets& t,
+                               FrameInputs in) {
   const int w = t.hdr.desc().width, h = t.hdr.desc().height;
   gl::Buffer ubo({.size = sizeof(ViewUniforms), .data = &s.view, .label = "test.view"});
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo.id());
@@ -81,7 +82,8 @@ std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scen
     rg::RenderGraph g(runtime);
     auto hdr = g.importTexture("hdr", t.hdr.desc(), t.hdr.id());
     auto depth = g.importTexture("depth", t.depth.desc(), t.depth.id());
-    if (atm) hdr = atm->addSkyPass(g, hdr, depth);
+    if (atm)
+      hdr = atm->addSkyPass(g, hdr, depth);
     g.blackboard().add<GBufferData>().depth = depth;
     g.blackboard().add<HdrData>(HdrData{hdr, true});
     in.planetRadius = kRadius;
@@ -92,7 +94,8 @@ std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scen
   return testing::readRgba32f(t.hdr.id(), w, h);
 }
 
-std::vector<float> readOverlay(PlanetClouds& clouds, Sky& sky, const Scene& s, const gl::Texture& depth, float time) {
+std::vector<float> readOverlay(PlanetClouds& clouds, Sky& sky, const Scene& s, const gl::Texture& depth,
+                               float time) {
   const glm::ivec2 os = clouds.overlaySize({depth.desc().width, depth.desc().height});
   gl::Buffer ubo({.size = sizeof(ViewUniforms), .data = &s.view, .label = "test.view"});
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo.id());
@@ -126,16 +129,19 @@ TEST(Clouds, OverlayCoversTheShellAndNotTheGround) {
       const float* c = &px[(static_cast<size_t>(y) * os.x + x) * 4];
       ASSERT_GE(c[3], 0.0f);
       ASSERT_LE(c[3], 1.0f);
-      for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(c[k]) && c[k] >= 0.0f);
+      for (int k = 0; k < 3; ++k)
+        ASSERT_TRUE(std::isfinite(c[k]) && c[k] >= 0.0f);
       const glm::vec3 d = pixelRay(s.view, 2 * x, 2 * y, w, h);
-      const float b = glm::dot(s.camPos, d), disc = b * b - (glm::dot(s.camPos, s.camPos) - kRadius * kRadius);
+      const float b = glm::dot(s.camPos, d),
+                  disc = b * b - (glm::dot(s.camPos, s.camPos) - kRadius * kRadius);
       const bool hitsGround = disc >= 0.0f && -b - std::sqrt(disc) > 0.0f;
       if (hitsGround) {
         ++ground;
         EXPECT_EQ(c[3], 0.0f) << "cloud below the horizon at " << x << "," << y;
       } else {
         ASSERT_FALSE(shellRange(s.camPos, d, rIn, rOut).empty());
-        if (c[3] > 0.05f) ++cloudy;
+        if (c[3] > 0.05f)
+          ++cloudy;
       }
     }
   EXPECT_GT(ground, 0);
@@ -153,7 +159,8 @@ TEST(Clouds, NearGeometryHidesTheClouds) {
   const glm::vec4 clip = s.view.proj * glm::vec4(0, 0, -2.0f, 1);
   std::vector<float> depth(w * h, 0.0f);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < 37; ++x) depth[y * w + x] = clip.z / clip.w;
+    for (int x = 0; x < 37; ++x)
+      depth[y * w + x] = clip.z / clip.w;
   const glm::vec4 grey(0.25f, 0.5f, 0.75f, 1.0f);
   Targets t = makeTargets(w, h, depth, grey);
   FrameInputs in;
@@ -185,7 +192,8 @@ TEST(Clouds, NoCloudsLeavesTheHdrAndGraphUntouched) {
   FrameInputs in;
   in.clouds = false;
   const auto px = renderFrame(clouds, nullptr, s, t, in);
-  for (size_t i = 0; i < px.size(); ++i) ASSERT_EQ(px[i], grey[i % 4]) << i;
+  for (size_t i = 0; i < px.size(); ++i)
+    ASSERT_EQ(px[i], grey[i % 4]) << i;
 
   rg::GlBackend backend(false);
   rg::GraphRuntime runtime(backend, {.timing = rg::TimingMode::Off});
@@ -220,7 +228,8 @@ TEST(Clouds, SameFrameSameImageAndWindMovesTheClouds) {
   EXPECT_EQ(a, b);
   const auto later = readOverlay(clouds, sky, s, t.depth, 42.0f);
   double diff = 0.0;
-  for (size_t i = 3; i < a.size(); i += 4) diff += std::abs(a[i] - later[i]);
+  for (size_t i = 3; i < a.size(); i += 4)
+    diff += std::abs(a[i] - later[i]);
   EXPECT_GT(diff / (a.size() / 4), 0.01) << "30 s of wind should move the clouds";
   EXPECT_NO_GL_ERRORS();
 }
@@ -234,16 +243,17 @@ TEST(Clouds, RunsAsAPostLightingHookOfTheRenderer) {
   const app::Image before = s.render();
   Sky sky;
   PlanetClouds clouds(testing::shaderLoader(), sky.atm);
-  s.renderer.addHook(HookStage::PreLighting, [&](rg::RenderGraph& g, const FrameInputs& in) {
-    clouds.addShadowPass(g, in);
-  });
+  s.renderer.addHook(HookStage::PreLighting,
+                     [&](rg::RenderGraph& g, const FrameInputs& in) { clouds.addShadowPass(g, in); });
   s.renderer.addHook(HookStage::PostLighting, [&](rg::RenderGraph& g, const FrameInputs& in) {
     clouds.addToGraph(g, in, s.renderer.size());
   });
   --s.inputs.frame; // same jitter as the cloudless frame
   const app::Image after = s.render();
   const auto order = s.renderer.lastExecutionOrder();
-  const auto at = [&](const char* name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
+  const auto at = [&](const char* name) {
+    return std::find(order.begin(), order.end(), name) - order.begin();
+  };
   ASSERT_LT(at("Clouds.composite"), static_cast<long>(order.size()));
   EXPECT_LT(at("Clouds.shadowMap"), at("DeferredLighting"));
   EXPECT_LT(at("Exposure.adapt"), at("Clouds.march"));
@@ -271,14 +281,17 @@ TEST(Clouds, CloudsAroundACameraInsideTheShellFadeOut) {
   const glm::vec3 pos = glm::normalize(glm::vec3(0.3f, 1.0f, -0.2f)) * mid;
   const auto f = localFrame(pos);
   const glm::vec3 sun = toWorld(f, glm::normalize(glm::vec3(0.4f, 1.0f, 0.2f)));
-  Scene s{testing::makeView(pos, toWorld(f, glm::normalize(glm::vec3(0.0f, 0.1f, 1.0f))), f.up, sun, w, h, kRadius), pos};
+  Scene s{testing::makeView(pos, toWorld(f, glm::normalize(glm::vec3(0.0f, 0.1f, 1.0f))), f.up, sun, w, h,
+                            kRadius),
+          pos};
   s.view.towardSun.w = 3.0f;
   auto meanAlpha = [&](PlanetClouds& c, float wall) {
     const glm::vec4 clip = s.view.proj * glm::vec4(0, 0, -wall, 1);
     const Targets t = makeTargets(w, h, std::vector<float>(w * h, clip.z / clip.w), glm::vec4(0));
     const auto px = readOverlay(c, sky, s, t.depth, 3.0f);
     double a = 0.0;
-    for (size_t i = 3; i < px.size(); i += 4) a += px[i];
+    for (size_t i = 3; i < px.size(); i += 4)
+      a += px[i];
     return a / static_cast<double>(px.size() / 4);
   };
   const double near = meanAlpha(faded, 0.5f * planet::kCloudCameraFadeStart); // corner rays: 1.75x longer
@@ -313,7 +326,8 @@ TEST(Clouds, SunLightThroughTheAtmosphereIsRedderAtGrazingLight) {
     const Targets t = makeTargets(w, h, std::vector<float>(w * h, 0.0f), glm::vec4(0));
     const auto px = readOverlay(clouds, sky, s, t.depth, 2.0f);
     double r = 0.0, b = 0.0;
-    for (size_t i = 0; i < px.size(); i += 4) r += px[i], b += px[i + 2];
+    for (size_t i = 0; i < px.size(); i += 4)
+      r += px[i], b += px[i + 2];
     EXPECT_GT(b, 0.0);
     return r / std::max(b, 1e-9);
   };
@@ -335,9 +349,9 @@ TEST(Clouds, GoldenSurfaceViews) {
     const char* name;
     glm::vec3 forward;
     float coverage;
-  } views[] = {{"clouds_horizon", {0.0f, 0.08f, 1.0f}, 0.38f},  // the game's coverage: no grey wall
-               {"clouds_zenith", {0.0f, 1.0f, 0.001f}, 0.38f},  // a cloudy view
-               {"clouds_clear", {0.0f, 0.45f, 1.0f}, 0.15f}};   // a clear day: a few wisps
+  } views[] = {{"clouds_horizon", {0.0f, 0.08f, 1.0f}, 0.38f}, // the game's coverage: no grey wall
+               {"clouds_zenith", {0.0f, 1.0f, 0.001f}, 0.38f}, // a cloudy view
+               {"clouds_clear", {0.0f, 0.45f, 1.0f}, 0.15f}};  // a clear day: a few wisps
   for (const auto& v : views) {
     CloudSettings cs = clouds.settings();
     cs.coverage = v.coverage;
@@ -347,8 +361,10 @@ TEST(Clouds, GoldenSurfaceViews) {
     FrameInputs in;
     in.time = 5.0f;
     const auto px = renderFrame(clouds, &atm, s, t, in);
-    for (float f : px) ASSERT_TRUE(std::isfinite(f)) << v.name;
-    EXPECT_TRUE(testing::matchesGolden(v.name, testing::tonemapToImage(px, w, h, 1.5f), {}, testing::rendererTag()));
+    for (float f : px)
+      ASSERT_TRUE(std::isfinite(f)) << v.name;
+    EXPECT_TRUE(
+        testing::matchesGolden(v.name, testing::tonemapToImage(px, w, h, 1.5f), {}, testing::rendererTag()));
   }
   EXPECT_NO_GL_ERRORS();
 }

@@ -3,12 +3,12 @@
 // under it through the renderer.
 #include "common/gl_test_context.h"
 #include "gl/debug_output.h"
+#include "lighting_scene.h"
 #include "passes/atmosphere.h"
 #include "passes/clouds.h"
 #include "passes/clouds_shell.h"
 #include "passes/render_data.h"
 #include "planet/world_layout.h"
-#include "lighting_scene.h"
 #include "sky_test_util.h"
 
 #include <gtest/gtest.h>
@@ -22,8 +22,10 @@ namespace rg = render_graph;
 constexpr float kRadius = planet::kPlanetRadius;
 
 TEST(CloudShadow, FrameIsOrthonormalAlongTheSunAndCoversThePlanet) {
-  for (glm::vec3 sun : {glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(1, 0, 0), glm::vec3(-0.5f, 0.5f, 0.7f)}) {
-    const CloudShadowFrame f = cloudShadowFrame(sun, planet::kCloudBaseRadius, planet::kCloudTopRadius + 1.0f);
+  for (glm::vec3 sun :
+       {glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(1, 0, 0), glm::vec3(-0.5f, 0.5f, 0.7f)}) {
+    const CloudShadowFrame f =
+        cloudShadowFrame(sun, planet::kCloudBaseRadius, planet::kCloudTopRadius + 1.0f);
     EXPECT_NEAR(glm::length(f.u), 1.0f, 1e-5f);
     EXPECT_NEAR(glm::length(f.v), 1.0f, 1e-5f);
     EXPECT_NEAR(glm::dot(f.u, f.v), 0.0f, 1e-5f);
@@ -33,7 +35,8 @@ TEST(CloudShadow, FrameIsOrthonormalAlongTheSunAndCoversThePlanet) {
     // Everything below the cloud base projects inside the square.
     for (glm::vec3 p : {f.u, -f.v, glm::normalize(f.u + f.v)}) {
       const glm::vec3 q = p * (planet::kCloudBaseRadius - 1e-3f);
-      const float u = glm::dot(q, f.u) / (2.0f * f.extent) + 0.5f, v = glm::dot(q, f.v) / (2.0f * f.extent) + 0.5f;
+      const float u = glm::dot(q, f.u) / (2.0f * f.extent) + 0.5f,
+                  v = glm::dot(q, f.v) / (2.0f * f.extent) + 0.5f;
       EXPECT_GE(std::min(u, v), 0.0f);
       EXPECT_LE(std::max(u, v), 1.0f);
     }
@@ -43,9 +46,9 @@ TEST(CloudShadow, FrameIsOrthonormalAlongTheSunAndCoversThePlanet) {
 TEST(CloudShadow, BeerTexelShadowsBelowTheCloudFullyAndInsideItPartly) {
   const CloudShadowFrame f = cloudShadowFrame({0, 1, 0}, 40.0f, 43.0f);
   const CloudShadowTexel t{39.0f, 0.5f, 1.0f}; // cloud from height 39 down to 37 (1.0 / 0.5)
-  EXPECT_FLOAT_EQ(cloudShadowTransmittance(t, f, {0, 41, 0}), 1.0f);              // above the cloud
-  EXPECT_NEAR(cloudShadowTransmittance(t, f, {0, 38, 0}), std::exp(-0.5f), 1e-6f); // halfway in
-  EXPECT_NEAR(cloudShadowTransmittance(t, f, {0, 21, 0}), std::exp(-1.0f), 1e-6f); // the ground
+  EXPECT_FLOAT_EQ(cloudShadowTransmittance(t, f, {0, 41, 0}), 1.0f);                  // above the cloud
+  EXPECT_NEAR(cloudShadowTransmittance(t, f, {0, 38, 0}), std::exp(-0.5f), 1e-6f);    // halfway in
+  EXPECT_NEAR(cloudShadowTransmittance(t, f, {0, 21, 0}), std::exp(-1.0f), 1e-6f);    // the ground
   EXPECT_FLOAT_EQ(cloudShadowTransmittance(CloudShadowTexel{}, f, {0, 21, 0}), 1.0f); // clear sky
 }
 
@@ -72,20 +75,24 @@ TEST(CloudShadow, MapHoldsShadowAndClearSkyAndMovesWithTheWind) {
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const glm::vec2 uv = (glm::vec2(x, y) + 0.5f) / float(n) * 2.0f - 1.0f;
-      if (glm::length(uv) * clouds.shadowFrame(sun, kRadius).extent > kRadius) continue; // off the planet
+      if (glm::length(uv) * clouds.shadowFrame(sun, kRadius).extent > kRadius)
+        continue; // off the planet
       ++disk;
       const float* t = &a.texels[(static_cast<size_t>(y) * n + x) * 4];
       ASSERT_TRUE(std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2]));
       ASSERT_GE(t[2], 0.0f);
-      if (t[2] > 0.3f) ++shadowed;
-      if (t[2] == 0.0f) ++clear;
+      if (t[2] > 0.3f)
+        ++shadowed;
+      if (t[2] == 0.0f)
+        ++clear;
     }
   EXPECT_GT(shadowed, disk / 20) << "no cloud shadow over the planet";
   EXPECT_GT(clear, disk / 20) << "no clear sky over the planet";
   EXPECT_EQ(renderShadowMap(clouds, 10.0f, sun, n).texels, a.texels); // deterministic
   const ShadowMap later = renderShadowMap(clouds, 40.0f, sun, n);
   double moved = 0.0;
-  for (size_t i = 2; i < a.texels.size(); i += 4) moved += std::abs(a.texels[i] - later.texels[i]);
+  for (size_t i = 2; i < a.texels.size(); i += 4)
+    moved += std::abs(a.texels[i] - later.texels[i]);
   EXPECT_GT(moved / (n * n), 0.02) << "30 s of wind should move the shadows";
   EXPECT_NO_GL_ERRORS();
 }
@@ -100,9 +107,8 @@ TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
   CloudSettings cs;
   cs.coverage = 0.7f;
   PlanetClouds clouds(testing::shaderLoader(), atm, cs);
-  s.renderer.addHook(HookStage::PreLighting, [&](rg::RenderGraph& g, const FrameInputs& in) {
-    clouds.addShadowPass(g, in);
-  });
+  s.renderer.addHook(HookStage::PreLighting,
+                     [&](rg::RenderGraph& g, const FrameInputs& in) { clouds.addShadowPass(g, in); });
   --s.inputs.frame; // same jitter
   const app::Image after = s.render();
   const auto order = s.renderer.lastExecutionOrder();
@@ -111,8 +117,10 @@ TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
   for (size_t i = 0; i < before.rgba.size(); i += 4)
     for (int c = 0; c < 3; ++c) {
       const int d = int(after.rgba[i + c]) - int(before.rgba[i + c]);
-      if (d < -5) ++darker;
-      if (d > 2) ++brighter;
+      if (d < -5)
+        ++darker;
+      if (d > 2)
+        ++brighter;
     }
   EXPECT_GT(darker, before.rgba.size() / 4 / 50) << "no visible cloud shadow";
   EXPECT_EQ(brighter, 0u);
