@@ -1,6 +1,6 @@
 #version 450 core
 // Blends the cloud overlay over the HDR: hdr = hdr * (1 - a) + rgb (premultiplied). With a
-// half-resolution overlay, each full pixel takes its four nearest overlay texels, bilinear weights
+// half- or quarter-resolution overlay, each full pixel takes its four nearest overlay texels, bilinear weights
 // scaled by how well each texel's ray depth (the full pixel it was marched at) matches this pixel's
 // depth. A texel whose ray stopped farther than this pixel may hold cloud in front of nothing here,
 // so it gets no weight: clouds never bleed over near geometry. A nearer one stopped early (less
@@ -23,13 +23,13 @@ void main() {
   ivec2 size = imageSize(uHdr);
   if (any(greaterThanEqual(p, size))) return;
   vec4 cloud;
-  if (cSteps.z == 1) { // overlay stride: 1 = same resolution, 2 = half
+  if (cSteps.z == 1) { // overlay stride: 1 = same resolution, 2 = half, 4 = quarter
     cloud = texelFetch(uOverlay, p, 0);
   } else {
     ivec2 osize = textureSize(uOverlay, 0);
     float d = texelFetch(uDepth, p, 0).r;
-    ivec2 base = p / 2;
-    vec2 f = vec2(p - base * 2) * 0.5;
+    ivec2 base = p / cSteps.z;
+    vec2 f = vec2(p - base * cSteps.z) / float(cSteps.z);
     cloud = vec4(0.0);
     float wsum = 0.0;
     for (int i = 0; i < 4; ++i) {
@@ -37,7 +37,7 @@ void main() {
       ivec2 t = min(base + o, osize - 1);
       float bil = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
       if (bil <= 0.0) continue;
-      float w = bil * depthWeight(d, texelFetch(uDepth, min(t * 2, size - 1), 0).r);
+      float w = bil * depthWeight(d, texelFetch(uDepth, min(t * cSteps.z, size - 1), 0).r);
       cloud += w * texelFetch(uOverlay, t, 0);
       wsum += w;
     }

@@ -56,7 +56,8 @@ void PlanetClouds::setSettings(const CloudSettings& s) {
 }
 
 glm::ivec2 PlanetClouds::overlaySize(glm::ivec2 full) const {
-  return settings_.quality.halfResolution ? (full + 1) / 2 : full;
+  const int d = settings_.quality.downscale();
+  return (full + d - 1) / d;
 }
 
 CloudShadowFrame PlanetClouds::shadowFrame(glm::vec3 towardSun, float planetRadius) const {
@@ -75,7 +76,7 @@ void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towa
   u.noise = {1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, s.lightMarchLength};
   u.fade = {s.cameraFadeStart, s.cameraFadeEnd, s.shadowExtinctionScale, 0.0f};
   u.ambient = glm::vec4(s.ambient, 0.0f);
-  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.halfResolution ? 2 : 1,
+  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.downscale(),
              std::max(1, q.shadowSteps)};
   if (q.shadowMapSize > 0) {
     const CloudShadowFrame f = shadowFrame(towardSun, planetRadius);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace terranaut::passes {
@@ -52,8 +53,9 @@ gl::Texture makeNoCloudShadow() {
 }
 } // namespace
 
-DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader)
-    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl")),
+DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide)
+    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
+                                    {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
       fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")), fallbackLut_(makeApproxBrdfLut()),
       noCloudShadow_(makeNoCloudShadow()),
