@@ -15,6 +15,7 @@
 #include "planet/mesh_export.h"
 #include "planet/planet_bench_report.h"
 #include "planet/planet_gpu.h"
+#include "planet/world_layout.h"
 
 #include <GLFW/glfw3.h>
 
@@ -58,7 +59,8 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.jitter = !ctx.options.noTaa; // TAA resolves the sub-pixel jitter
   ro.features = {.sky = true, .gtao = quality_.gtao, .clouds = true, .taa = true, .bloom = true};
   ro.planetRadius = planet::kPlanetRadius;
-  ro.atmosphereHeight = 12.0f;
+  ro.atmosphereHeight = planet::kAtmosphereHeight; // the world layout (src/planet/world_layout.h)
+  ro.atmosphereEarthKm = planet::kAtmosphereEarthKm;
   ro.skyBakeExposure = 0.7f;
   ro.gtao = quality_.gtaoSettings; // off (quality_.gtao): the renderer feeds the lighting a white AO
   ro.clouds.coverage = 0.38f;

@@ -14,7 +14,8 @@ glm::vec2 sphereRange(glm::vec3 ro, glm::vec3 rd, float r) {
   const float b = glm::dot(ro, rd);
   const float c = glm::dot(ro, ro) - r * r;
   const float disc = b * b - c;
-  if (disc < 0.0f) return {1.0f, -1.0f};
+  if (disc < 0.0f)
+    return {1.0f, -1.0f};
   const float q = std::sqrt(disc);
   return {-b - q, -b + q};
 }
@@ -25,9 +26,12 @@ ShellRange shellRange(glm::vec3 ro, glm::vec3 rd, float rInner, float rOuter) {
   const glm::vec2 inner = sphereRange(ro, rd, rInner);
   const glm::vec2 outer = sphereRange(ro, rd, rOuter);
   const bool innerAhead = inner.x <= inner.y && inner.x > 0.0f;
-  if (r < rInner) return {inner.y, outer.y};
-  if (r <= rOuter) return {0.0f, innerAhead ? std::min(inner.x, outer.y) : outer.y};
-  if (outer.x > outer.y || outer.x < 0.0f) return {};
+  if (r < rInner)
+    return {inner.y, outer.y};
+  if (r <= rOuter)
+    return {0.0f, innerAhead ? std::min(inner.x, outer.y) : outer.y};
+  if (outer.x > outer.y || outer.x < 0.0f)
+    return {};
   return {outer.x, innerAhead ? inner.x : outer.y};
 }
 
@@ -43,6 +47,23 @@ glm::mat3 cloudNoiseFrame(float time, float windSpeed, float windRadius) {
   const float angle = windRadius > 0.0f ? windSpeed * time / windRadius : 0.0f;
   const glm::quat wind = glm::angleAxis(angle, glm::normalize(kCloudWindAxis));
   return glm::mat3_cast(fixed * glm::inverse(wind));
+}
+
+CloudShadowFrame cloudShadowFrame(glm::vec3 towardSun, float extent, float planeDistance) {
+  const glm::vec3 s = glm::normalize(towardSun);
+  // The world axis least aligned with the sun: the basis never degenerates. Its switch rotates the
+  // square, which is harmless because the map is rebuilt every frame.
+  const glm::vec3 a = glm::abs(s);
+  const glm::vec3 ref = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
+                        : a.y <= a.z             ? glm::vec3(0, 1, 0)
+                                                 : glm::vec3(0, 0, 1);
+  const glm::vec3 u = glm::normalize(glm::cross(ref, s));
+  return {u, glm::cross(s, u), s, extent, planeDistance};
+}
+
+float cloudShadowTransmittance(const CloudShadowTexel& t, const CloudShadowFrame& f, glm::vec3 p) {
+  const float od = std::clamp(t.meanExtinction * (t.front - glm::dot(p, f.s)), 0.0f, t.opticalDepth);
+  return std::exp(-od);
 }
 
 } // namespace terranaut::passes

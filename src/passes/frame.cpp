@@ -1,10 +1,12 @@
 // Renderer::buildFrame: the whole frame in one place, in execution order. Every stage takes the
 // handles it reads and returns the ones it wrote, so the order below is the data flow
-// (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL -> sky + lighting -> exposure
+// (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL, cloud shadows -> sky + lighting -> exposure
 // -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present.
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
 #include "passes/renderer.h"
+
+#include <optional>
 
 namespace terranaut::passes {
 
@@ -19,12 +21,16 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.ao = gtao_ ? gtao_->add(g, f.gbuffer, in)
                : AoData{g.importTexture("ao.white", whiteAo_.desc(), whiteAo_.id())};
   f.ibl = sky_ ? skyIbl(g, in) : lighting_.importIbl(g);
+  std::optional<CloudShadowData> cloudShadow;
+  if (clouds_)
+    cloudShadow = clouds_->addShadowPass(g, in); // nullopt with --noclouds or no shadow map
+  f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
   rg::TextureHandle hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, size_.x, size_.y, 1, 1});
   if (atmosphere_)
     hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
-  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, {!atmosphere_, options_.skyColor});
+  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, {!atmosphere_, options_.skyColor});
   f.hdrLit = hdr;
   f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
 

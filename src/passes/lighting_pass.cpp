@@ -1,6 +1,8 @@
 // DeferredLightingPass: one 8x8-workgroup compute dispatch over the render target.
 #include "passes/lighting_pass.h"
 
+#include "passes/cloud_layout.h"
+
 #include <array>
 #include <cmath>
 #include <string>
@@ -40,6 +42,15 @@ gl::Texture makeApproxBrdfLut() {
   t.upload(0, GL_RG, GL_FLOAT, rg.data());
   return t;
 }
+
+const CloudUniforms kNoCloudParams{}; // shadowU.w = 0: cloudShadowTransmittance() returns 1
+
+gl::Texture makeNoCloudShadow() {
+  gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1}, "lighting.noCloudShadow");
+  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  t.upload(0, GL_RGBA, GL_FLOAT, zero);
+  return t;
+}
 } // namespace
 
 DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide)
@@ -47,6 +58,8 @@ DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int p
                                     {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
       fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")), fallbackLut_(makeApproxBrdfLut()),
+      noCloudShadow_(makeNoCloudShadow()),
+      noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams, "lighting.noCloudParams"}),
       shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},
                      "lighting.shadowCompare"),
       cubeSampler_({GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "lighting.cube"),
@@ -83,12 +96,19 @@ IblData DeferredLightingPass::importIbl(rg::RenderGraph& graph) const {
   return d;
 }
 
+CloudShadowData DeferredLightingPass::noCloudShadow(rg::RenderGraph& graph) const {
+  return CloudShadowData{
+      graph.importTexture("lighting.noCloudShadow", noCloudShadow_.desc(), noCloudShadow_.id()),
+      graph.importBuffer("lighting.noCloudParams", {sizeof(CloudUniforms)}, noCloudParams_.id())};
+}
+
 rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
                                             const GBufferData& g, const ShadowData& shadow, const AoData& ao,
-                                            const IblData& ibl, Params params) {
+                                            const IblData& ibl, const CloudShadowData& clouds, Params params) {
   struct Data {
     GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr;
+    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow;
+    rg::BufferHandle cloudParams;
   };
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
@@ -102,6 +122,8 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         data.irradiance = b.read(ibl.irradiance, rg::Usage::Sampled);
         data.prefiltered = b.read(ibl.prefiltered, rg::Usage::Sampled);
         data.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
+        data.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
+        data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
@@ -117,6 +139,9 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         glBindSampler(6, cubeSampler_.id());
         glBindSampler(7, cubeSampler_.id());
         glBindSampler(8, linearSampler_.id());
+        glBindTextureUnit(kCloudShadowUnit, res.texture(data.cloudShadow));
+        glBindSampler(kCloudShadowUnit, linearSampler_.id());
+        glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, res.buffer(data.cloudParams));
         glUniform1i(program_.uniform("uWriteSky"), params.writeSky ? 1 : 0);
         glUniform3f(program_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
         glUniform1f(program_.uniform("uPrefilteredMaxMip"), static_cast<float>(mips - 1));
@@ -126,6 +151,7 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         program_.dispatchCovering(desc.width, desc.height);
         for (GLuint unit = 4; unit < 9; ++unit)
           glBindSampler(unit, 0);
+        glBindSampler(kCloudShadowUnit, 0);
       });
   return d.hdr;
 }

@@ -1,6 +1,7 @@
 // DeferredLightingPass: compute pass turning the G-buffer, cascaded shadows, AO and the IBL maps
 // into the HDR target. IBL comes from DynamicSky (the sky helper) or constant fallbacks made here.
 #pragma once
+#include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/texture.h"
@@ -32,13 +33,18 @@ public:
     bool writeSky = true; // false when a sky pass already wrote the depth == 0 pixels of hdr
     glm::vec3 skyColor{0.0f};
   };
-  // Lights every geometry pixel of hdr (image store) from the G-buffer, shadows, AO and IBL.
+  // The no-cloud-shadow map and zero cloud block as graph imports (clouds off).
+  CloudShadowData noCloudShadow(rg::RenderGraph& graph) const;
+  // Lights every geometry pixel of hdr (image store) from the G-buffer, shadows, AO, IBL and the
+  // cloud shadow map (PlanetClouds::addShadowPass, or noCloudShadow()).
   rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& gbuffer,
-                        const ShadowData& shadow, const AoData& ao, const IblData& ibl, Params params);
+                        const ShadowData& shadow, const AoData& ao, const IblData& ibl,
+                        const CloudShadowData& clouds, Params params);
 
 private:
   gl::Program program_;
-  gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_;
+  gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_, noCloudShadow_;
+  gl::Buffer noCloudParams_; // zero cloud block: cShadowU.w = 0 reads as "no cloud shadow map"
   gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;
   IblTextures ibl_;
 };

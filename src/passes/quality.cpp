@@ -22,6 +22,8 @@ QualitySettings qualitySettings(Quality q) {
     s.clouds.minSteps = 12;
     s.clouds.maxSteps = 24;
     s.clouds.lightTaps = 1;
+    s.clouds.shadowMapSize = 64; // soft cloud shadows: 1.2 units per texel is plenty
+    s.clouds.shadowSteps = 12;
     s.atmosphere.aerialSteps = 4;
     s.atmosphere.skyViewSteps = 12;
     s.sky.panoramaWidth = 128;

@@ -33,6 +33,20 @@ struct HdrData {
   bool skyWritten = false; // unused by the frame; kept for the cloud tests
 };
 
+// Cloud shadow map (PlanetClouds::addShadowPass): RGBA16F Beer shadow map seen from the sun, and the
+// cloud parameter block holding its frame (glsl/clouds/shadow_sample.glsl). Lighting binds a
+// no-shadow fallback (DeferredLightingPass::noCloudShadow) when the clouds are off.
+struct CloudShadowData {
+  rg::TextureHandle map;
+  rg::BufferHandle params;
+};
+
+// The atmosphere's LUTs as this frame's handles (Atmosphere::addSkyPass publishes them), for passes
+// lit or hazed through the atmosphere after the sky (the clouds).
+struct AtmosphereLutData {
+  rg::TextureHandle transmittance, multiScat, skyView;
+};
+
 // IBL maps as graph handles (DynamicSky::addBakePass / import, or DeferredLightingPass::importIbl).
 // irradiance holds E(n)/pi; prefiltered has prefilteredMips roughness levels.
 struct IblData {
@@ -72,6 +86,7 @@ struct FrameResources {
   GBufferData gbuffer;
   AoData ao;
   IblData ibl;
+  CloudShadowData cloudShadow; // the clouds' sun-view map, or the lighting's no-shadow fallback
   rg::TextureHandle hdrLit; // HDR after sky + lighting: what the exposure meters
   ExposureData exposure;
   rg::TextureHandle hdrScene; // after gizmo, aerial perspective and clouds: TAA's input

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <stdexcept>
 
 namespace terranaut::passes {
 
@@ -52,12 +53,15 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
   if (f.sky) {
     progress(0.55f, "Computing the atmosphere");
     atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality);
-    atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight);
+    atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight, options.atmosphereEarthKm);
     sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure, options.skyQuality);
   }
   if (f.clouds) {
+    // The clouds are lit through the atmosphere's transmittance LUT and hazed by its sky view.
+    if (!atmosphere_)
+      throw std::invalid_argument("Renderer: the clouds feature needs the sky feature");
     progress(0.7f, "Growing clouds");
-    clouds_ = std::make_unique<PlanetClouds>(loader, options.clouds);
+    clouds_ = std::make_unique<PlanetClouds>(loader, *atmosphere_, options.clouds);
   }
   if (f.gtao)
     gtao_ = std::make_unique<Gtao>(loader, options.gtao);

@@ -54,6 +54,7 @@ struct RendererOptions {
   // Per-feature settings, used when the feature is on.
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
   float atmosphereHeight = 12.0f;
+  float atmosphereEarthKm = kEarthAtmosphereKm; // the Earth altitude mapped onto atmosphereHeight
   float skyBakeExposure = 0.7f; // DynamicSky panorama exposure
   AtmosphereQuality atmosphereQuality;
   DynamicSkyQuality skyQuality;
