@@ -32,6 +32,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # --- glad 2: GL 4.6 core loader generated into the build tree (offline, reproducible) -------------
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
@@ -69,7 +70,14 @@ target_compile_options(terranaut_core PRIVATE ${TERRANAUT_WARNINGS} -ffp-contrac
 # -ffp-contract=off: no fused multiply-adds, so seeded generation gives the same bytes on every machine.
 target_compile_definitions(terranaut_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL GLFW_INCLUDE_NONE)
-target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB PkgConfig::XXHASH ${CMAKE_DL_LIBS})
+
+# Build version for recordings' headers: git describe, refreshed every build (cmake/build_version.cmake).
+add_custom_target(terranaut_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/terranaut_version.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/terranaut_version.h)
+add_dependencies(terranaut_core terranaut_version)
 
 add_executable(terranaut ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 target_compile_options(terranaut PRIVATE ${TERRANAUT_WARNINGS})

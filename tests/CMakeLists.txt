@@ -20,7 +20,7 @@ foreach(module platform gl render_graph passes planet astronaut game app tools)
       PROPERTIES ENVIRONMENT "TERRANAUT_BIN=$<TARGET_FILE:terranaut>" TIMEOUT 600 LABELS ${module}
       DISCOVERY_TIMEOUT 60)
     # End-to-end tests run the game and the tools binaries.
-    add_dependencies(test_${module} terranaut imgdiff make_astronaut)
+    add_dependencies(test_${module} terranaut imgdiff make_astronaut contact_sheet)
   endif()
 endforeach()
 

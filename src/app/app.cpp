@@ -9,6 +9,7 @@
 #include "app/image_io.h"
 #include "app/options.h"
 #include "app/scene_factory.h"
+#include "app/session_tools.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
 #include "gl/objects.h"
@@ -110,30 +111,47 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
   return kExitOk;
 }
 
-int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, glm::ivec2 size) {
-  const long frames = static_cast<long>(rc.opt.frames.value_or(rc.opt.bench ? 120 : 1));
+int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, glm::ivec2 size,
+                SessionTools& tools) {
+  const long frames = static_cast<long>(rc.opt.frames.value_or(tools.defaultFrames().value_or(rc.opt.bench ? 120 : 1)));
   platform::InputState input;
   input.cursorCaptured = true; // scripted mouse deltas always steer the camera
   std::string trace;
+  std::string err;
   const auto t0 = std::chrono::steady_clock::now();
+  tools.startClock();
   for (long f = 0; f < frames; ++f) {
     if (script) script->apply(static_cast<std::uint64_t>(f), input);
+    tools.beforeStep(static_cast<std::uint64_t>(f), input, true, scene);
     scene.step(input, FixedTimestep::kDt);
     input.endFrame();
     scene.render(size);
     scene.drawHud(0.0);
+    if (!tools.afterFrame(static_cast<std::uint64_t>(f + 1), scene, size, err)) {
+      std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+      return kExitAsset;
+    }
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(f), scene);
   }
   glFinish();
   // Wall time is reported (smoke tables), never fed to the simulation.
   g_msPerFrame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
                  static_cast<double>(std::max(1L, frames));
+  if (!tools.finish(static_cast<std::uint64_t>(frames), scene, err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
+  }
   return writeOutputs(rc, scene, frames, size, trace);
 }
 
-int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script) {
+int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, SessionTools& tools) {
   GLFWwindow* win = rc.ctx.window();
   platform::InputState input;
+  // A scripted window is a replay: its mouse look and brush apply without a capturing click, and it
+  // runs one step per rendered frame, so it renders exactly what a headless replay renders.
+  if (script) input.cursorCaptured = true;
+  const std::optional<std::uint64_t> frameLimit = rc.opt.frames ? rc.opt.frames : tools.defaultFrames();
+  std::string err;
   GlfwInput glfwInput(win, input);
   gl::Framebuffer readFbo("present.read");
   FixedTimestep clock;
@@ -153,10 +171,11 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     }
     double now = glfwGetTime();
     auto t0 = std::chrono::steady_clock::now();
-    int steps = clock.advance(now - last);
+    int steps = script ? 1 : clock.advance(now - last);
     last = now;
     for (int i = 0; i < steps; ++i) {
       if (script) script->apply(frame, input);
+      tools.beforeStep(frame, input, input.cursorCaptured, scene);
       scene.step(input, FixedTimestep::kDt);
       input.endFrame();
       ++frame;
@@ -169,8 +188,16 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     lastMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     rc.ctx.swapBuffers();
     ++rendered;
+    if (!tools.afterFrame(frame, scene, size, err)) {
+      std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+      return kExitAsset;
+    }
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(frame), scene);
-    if (rc.opt.frames && frame >= *rc.opt.frames) break;
+    if (frameLimit && frame >= *frameLimit) break;
+  }
+  if (!tools.finish(frame, scene, err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
   }
   glFinish();
   g_msPerFrame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
@@ -198,16 +225,24 @@ int runApp(int argc, const char* const* argv) {
       return kExitUsage;
     }
   }
+  if (!SessionTools::checkOutputs(opt, why)) {
+    std::fprintf(stderr, "terranaut: %s\n", why.c_str());
+    return kExitUsage;
+  }
   std::optional<platform::ScriptPlayer> script;
-  const std::string scriptPath =
-      !opt.script.empty() ? opt.script : (opt.bench ? std::string(TERRANAUT_SOURCE_DIR "/assets/scripts/bench.txt") : "");
+  std::optional<ReplayScript> replay;
+  const std::string scriptPath = !opt.script.empty()     ? opt.script
+                                 : !opt.timedemo.empty() ? opt.timedemo
+                                 : opt.bench ? std::string(TERRANAUT_SOURCE_DIR "/assets/scripts/bench.txt")
+                                             : "";
   if (!scriptPath.empty()) {
-    auto s = platform::loadInputScript(scriptPath);
-    if (!s.ok()) {
-      std::fprintf(stderr, "terranaut: %s\n", s.error.c_str());
+    const glm::ivec2 requested = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
+    replay = loadReplayScript(scriptPath, opt, requested, why);
+    if (!replay) {
+      std::fprintf(stderr, "terranaut: %s\n", why.c_str());
       return kExitAsset;
     }
-    script.emplace(std::move(s.script));
+    script.emplace(replay->script);
   }
   std::unique_ptr<gl::ShaderLoader> shaders;
   try {
@@ -219,7 +254,7 @@ int runApp(int argc, const char* const* argv) {
 
   platform::ContextRequest req;
   req.backend = toPlatform(opt.backend);
-  req.headless = opt.headless || opt.bench || opt.glInfo;
+  req.headless = opt.headless || opt.bench || opt.glInfo || !opt.timedemo.empty();
   req.size = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
   req.debug = !opt.noDebug;
   platform::ContextError cerr;
@@ -257,10 +292,12 @@ int runApp(int argc, const char* const* argv) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;
   }
-  if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench) {
+  if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  int rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+  SessionTools tools(opt, size, rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries", windowed);
+  tools.setReplay(replay ? &*replay : nullptr);
+  int rcode = windowed ? runWindowed(rc, *scene, script, tools) : runHeadless(rc, *scene, script, size, tools);
   scene.reset();
   return rcode;
 }

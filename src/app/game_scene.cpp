@@ -5,10 +5,12 @@
 #include "app/atomic_file.h"
 #include "app/bench_report.h"
 #include "app/hud.h"
+#include "app/hud_profiler.h"
 #include "astronaut/animation_state_machine.h"
 #include "astronaut/fallback_figure.h"
 #include "astronaut/gltf_model.h"
 #include "astronaut/gpu/astronaut_renderer.h"
+#include "game/state_hash.h"
 #include "game/sun.h"
 #include "passes/atmosphere.h"
 #include "passes/bloom.h"
@@ -24,6 +26,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -46,7 +49,8 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.shadowResolution = software_ ? shadowRes : 2048;
   // llvmpipe's timer queries are garbage: time with glFinish there, and only when benchmarking.
   ro.timing = !software_            ? render_graph::TimingMode::GpuQueries
-              : ctx.options.bench ? render_graph::TimingMode::FinishCpu
+              : ctx.options.bench || !ctx.options.timedemo.empty() || ctx.options.hudProfiler
+                  ? render_graph::TimingMode::FinishCpu
                                   : render_graph::TimingMode::Off;
   ro.jitter = !ctx.options.noTaa; // TAA resolves the sub-pixel jitter
   auto progress = [&ctx](float p, const char* label) {
@@ -55,6 +59,8 @@ GameScene::GameScene(const SceneContext& ctx)
   progress(0.3f, "Building the renderer");
   renderer_ = std::make_unique<passes::Renderer>(ctx.shaders, size_, ro);
   if (ctx.options.bench) renderer_->setStatsHistory(4096);
+  if (!ctx.options.timedemo.empty()) renderer_->setStatsHistory(16384); // medians over the whole replay
+  profiler_ = ctx.options.hudProfiler;
   planet_ = std::make_unique<planet::PlanetGpu>(ctx.shaders, sim_.density().size());
   renderer_->addGeometry(planet_.get(), [this] { return planet_->buffers(); });
   renderer_->addHook(passes::HookStage::PreGeometry,
@@ -144,6 +150,7 @@ void GameScene::addSkyHooks() {
 
 void GameScene::step(const platform::InputState& input, double dt) {
   if (input.pressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
+  if (windowed_ && input.pressed(GLFW_KEY_F3)) setProfiler(!profiler_); // headless: --hud-profiler only
   sim_.step(input, static_cast<float>(dt));
   const game::Gait& g = sim_.controller().gait();
   animation_->update(astronaut::GaitInput{g.grounded, g.jumping, g.groundSpeed, g.running}, static_cast<float>(dt));
@@ -211,8 +218,33 @@ void GameScene::drawHud(double frameMs) {
   d.triangleCount = renderer_->triangleCount();
   d.renderer = backend_ + " | " + rendererName_;
   d.showHelp = showHelp_;
+  d.recording = windowed_ && status_.recording; // headless images stay free of app state
+  if (windowed_) d.message = status_.message;
+  using Ms = std::chrono::duration<double, std::milli>;
+  const double now = Ms(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (profiler_) {
+    const double cpuFrame = windowed_ ? frameMs : (lastHudWall_ > 0.0 ? now - lastHudWall_ : 0.0);
+    d.profiler = buildProfiler(renderer_->stats(), software_ ? "finish-cpu" : "gpu-queries", cpuFrame, hudMs_);
+  }
+  lastHudWall_ = now;
+  const auto t0 = std::chrono::steady_clock::now();
   hud_->render(d, renderer_->outputTexture(), size_);
+  if (profiler_) {
+    if (software_) glFinish(); // finish-cpu, like the passes it sits beside
+    hudMs_ = Ms(std::chrono::steady_clock::now() - t0).count();
+  }
 }
+
+void GameScene::setProfiler(bool on) {
+  profiler_ = on;
+  // llvmpipe times passes only while something shows them: glFinish per pass serialises the frame.
+  if (software_ && !options_.bench && options_.timedemo.empty())
+    renderer_->setTimingMode(on ? render_graph::TimingMode::FinishCpu : render_graph::TimingMode::Off);
+}
+
+std::string GameScene::stateHash() const { return game::hashHex(game::stateHash(sim_)); }
+
+const render_graph::PassStatsTable* GameScene::passStats() const { return &renderer_->stats(); }
 
 unsigned GameScene::outputTexture() const { return renderer_->outputTexture(); }
 
@@ -227,7 +259,9 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["triangle_count"] = renderer_->triangleCount();
   j["terrain_triangles"] = planet_->triangleCount();
   const glm::vec3 o = sim_.density().origin();
-  j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()}};
+  j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()},
+                  {"hash", game::hashHex(game::densityHash(sim_.density()))}};
+  j["state_hash"] = stateHash(); // what a recording's '# end:' line holds
   j["animation"] = {{"state", astronaut::gaitStateName(animation_->state())},
                     {"playback_rate", animation_->playbackRate()},
                     {"fade_weight", animation_->fadeWeight()}};

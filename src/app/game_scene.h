@@ -47,6 +47,9 @@ public:
 
   bool writeExports(std::string& error) override;
   std::string benchReport(long frames) override; // --export-mesh, --export-density, --dump-graph
+  std::string stateHash() const override;
+  const render_graph::PassStatsTable* passStats() const override;
+  void setAppStatus(const AppStatus& status) override { status_ = status; }
   passes::Renderer& renderer() { return *renderer_; }
   const game::Simulation& simulation() const { return sim_; }
 
@@ -80,6 +83,12 @@ private:
   double dtSinceRender_ = 0.0;
   std::uint64_t frames_ = 0;
   bool showHelp_ = false;
+  // F3 profiler overlay (app/hud_profiler.h): shown in the window on F3, headless with --hud-profiler.
+  void setProfiler(bool on);
+  bool profiler_ = false;
+  double hudMs_ = 0.0;       // the HUD's own last draw, shown by the overlay
+  double lastHudWall_ = 0.0; // steady-clock ms of the previous drawHud (headless CPU frame time)
+  AppStatus status_;
 };
 
 } // namespace terranaut::app

@@ -19,6 +19,19 @@ struct HudSplash {
   std::string label;     // e.g. "Marching the planet"
 };
 
+// The F3 profiler overlay (app/hud_profiler.h builds it from the render graph's pass statistics).
+struct HudProfiler {
+  bool visible = false;
+  std::string timing;                // "gpu-queries" or "finish-cpu" (llvmpipe: glFinish + CPU clock)
+  std::vector<HudPassTiming> passes; // per-frame passes, median ms, most expensive first
+  double frameGpuMs = 0.0;           // median of the whole graph (GPU, or finish-cpu)
+  double graphCpuMs = 0.0;           // median CPU time of recording the graph
+  double cpuFrameMs = 0.0;           // wall time of the last whole frame (window; 0 headless)
+  double marchMs = -1.0;             // last PlanetMC march (+ indirect) cost, -1: none yet
+  double bakeMs = -1.0;              // last DynamicSkyBake cost, -1: none yet
+  double overlayMs = 0.0;            // the HUD's own last draw (CPU, + glFinish under finish-cpu)
+};
+
 struct HudData {
   float fps = 0.0f;
   float frameMs = 0.0f;
@@ -34,6 +47,9 @@ struct HudData {
   std::vector<HudPassTiming> passTimings; // empty: the section is omitted
   bool passTimingsOpen = false; // initial state of the collapsible section; the user may toggle it
   HudSplash splash;
+  HudProfiler profiler;
+  bool recording = false; // F6 / --record: "REC" in the corner
+  std::string message;    // a short app message line (recording saved, output unwritable)
 };
 
 } // namespace terranaut::app

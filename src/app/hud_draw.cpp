@@ -2,6 +2,7 @@
 #include "app/hud_draw.h"
 
 #include "app/hud_format.h"
+#include "app/hud_profiler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -177,6 +178,8 @@ void buildFrame(const HudData& data, ImVec2 displaySize, ImFont* titleFont) {
     return;
   }
   drawInfoPanel(data);
+  if (data.profiler.visible) drawProfiler(data.profiler, displaySize);
+  drawSessionStatus(data.recording, data.message, displaySize);
   if (data.showHelp) {
     drawHelp(displaySize);
   } else {

@@ -17,7 +17,10 @@ struct FlagSpec {
   std::string_view metavar; // empty for a switch that takes no value
   std::string_view help;
   Setter set;
+  // Flags with two values ("--screenshot-every N DIR") get them joined by kValueSeparator.
+  bool twoValues = false;
 };
+constexpr char kValueSeparator = '\x1f';
 
 template <typename T>
 std::string parseInt(std::string_view s, T& out, T lo, T hi) {
@@ -77,6 +80,13 @@ std::string parseSize(Options& o, std::string_view s) {
   if (!parseInt(s.substr(x + 1), size.height, 1, kMaxImageSize).empty()) return bad;
   o.size = size;
   return {};
+}
+
+std::string parseScreenshotEvery(Options& o, std::string_view v) {
+  const std::size_t sep = v.find(kValueSeparator);
+  if (sep == std::string_view::npos) return "expected N DIR";
+  if (auto e = parseInt<std::uint64_t>(v.substr(0, sep), o.screenshotEvery, 1, UINT64_MAX); !e.empty()) return e;
+  return nonEmpty(o.screenshotDir, v.substr(sep + 1));
 }
 
 std::string parseTime(Options& o, std::string_view s) {
@@ -161,6 +171,14 @@ const std::array kFlags = {
       return std::string(); }},
   FlagSpec{"no-debug", "", "do not request a KHR_debug context",
     [](Options& o, std::string_view) { o.noDebug = true; return std::string(); }},
+  FlagSpec{"record", "FILE", "record the session's input as a replayable script (F6 toggles in the window)",
+    [](Options& o, std::string_view v) { return nonEmpty(o.record, v); }},
+  FlagSpec{"screenshot-every", "N DIR", "write every Nth frame as DIR/frame_NNNNNN.png",
+    [](Options& o, std::string_view v) { return parseScreenshotEvery(o, v); }, true},
+  FlagSpec{"timedemo", "FILE", "replay a script headless as fast as possible; print frame and pass timings",
+    [](Options& o, std::string_view v) { return nonEmpty(o.timedemo, v); }},
+  FlagSpec{"hud-profiler", "", "draw the F3 profiler overlay in headless images too",
+    [](Options& o, std::string_view) { o.hudProfiler = true; return std::string(); }},
 };
 // clang-format on
 
@@ -199,6 +217,12 @@ OptionsResult parseOptions(const std::vector<std::string>& args) {
     } else {
       if (i + 1 >= args.size()) return fail(flagName + ": missing value " + std::string(flag->metavar));
       value = args[++i];
+    }
+    std::string joined;
+    if (flag->twoValues) {
+      if (i + 1 >= args.size()) return fail(flagName + ": missing value " + std::string(flag->metavar));
+      joined = std::string(value) + kValueSeparator + args[++i];
+      value = joined;
     }
     if (std::string e = flag->set(r.options, value); !e.empty()) return fail(flagName + ": " + e);
   }

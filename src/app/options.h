@@ -61,6 +61,12 @@ struct Options {
   SceneKind scene = SceneKind::Game;
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
+  // Issue 18: session recording, periodic screenshots, timedemo, profiler overlay.
+  std::string record;                 // --record FILE: write the session's input script
+  std::uint64_t screenshotEvery = 0;  // --screenshot-every N DIR (0: off)
+  std::string screenshotDir;
+  std::string timedemo;               // --timedemo FILE: replay headless as fast as possible, report timings
+  bool hudProfiler = false;           // --hud-profiler: draw the F3 profiler in headless images too
 };
 
 // Either options or a one-line usage error naming the flag; the caller prints it and exits 2.

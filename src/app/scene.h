@@ -9,7 +9,17 @@
 
 #include <string>
 
+namespace terranaut::render_graph {
+class PassStatsTable;
+}
+
 namespace terranaut::app {
+
+// What the app loop shows over the scene (session_tools.cpp): REC while recording, a short message.
+struct AppStatus {
+  bool recording = false;
+  std::string message; // empty: none
+};
 
 class Scene {
 public:
@@ -28,6 +38,11 @@ public:
   virtual bool writeExports(std::string& error) { (void)error; return true; }
   // --bench: JSON lines (per measured item, then the per-pass frame report as one object).
   virtual std::string benchReport(long frames) { (void)frames; return "{}\n"; }
+  // Recordings and --timedemo (session_tools.h): the simulation's state hash (16 hex digits, empty
+  // for scenes without one), the render graph's pass timings, the REC / message line.
+  virtual std::string stateHash() const { return {}; }
+  virtual const render_graph::PassStatsTable* passStats() const { return nullptr; }
+  virtual void setAppStatus(const AppStatus& status) { (void)status; }
 };
 
 } // namespace terranaut::app
