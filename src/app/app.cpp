@@ -295,7 +295,7 @@ int runApp(int argc, const char* const* argv) {
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  SessionTools tools(opt, size, rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries", windowed);
+  SessionTools tools(opt, size, rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
   tools.setReplay(replay ? &*replay : nullptr);
   int rcode = windowed ? runWindowed(rc, *scene, script, tools) : runHeadless(rc, *scene, script, size, tools);
   scene.reset();

@@ -86,6 +86,7 @@ std::string parseScreenshotEvery(Options& o, std::string_view v) {
   const std::size_t sep = v.find(kValueSeparator);
   if (sep == std::string_view::npos) return "expected N DIR";
   if (auto e = parseInt<std::uint64_t>(v.substr(0, sep), o.screenshotEvery, 1, UINT64_MAX); !e.empty()) return e;
+  if (v.size() == sep + 1) return "expected a directory";
   return nonEmpty(o.screenshotDir, v.substr(sep + 1));
 }
 

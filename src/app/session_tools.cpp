@@ -79,9 +79,9 @@ bool SessionTools::checkOutputs(const Options& opt, std::string& why) {
 }
 
 SessionTools::SessionTools(const Options& opt, glm::ivec2 size, std::string backend, std::string renderer,
-                           std::string timing, bool windowed)
+                           std::string timing)
     : opt_(opt), size_(size), backend_(std::move(backend)), renderer_(std::move(renderer)),
-      timing_(std::move(timing)), windowed_(windowed), recorder_({GLFW_KEY_F6}) {
+      timing_(std::move(timing)), recorder_({GLFW_KEY_F6}) {
   std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
@@ -135,9 +135,10 @@ bool SessionTools::stopRecording(std::uint64_t frames, const Scene& scene, std::
   header.emplace_back("backend", backend_);
   // rec_from: where REC went on (F6); the file still holds every step from 0, which a replay needs.
   header.emplace_back("rec_from", std::to_string(recFrom_));
-  header.emplace_back("replay", "terranaut --headless --script " + fs::path(path).filename().string() + " --seed " +
-                                    std::to_string(opt_.seed) + " --grid " + std::to_string(opt_.grid) + " --size " +
-                                    std::to_string(size_.x) + "x" + std::to_string(size_.y));
+  header.emplace_back("replay", "terranaut --headless --script " + fs::path(path).filename().string() +
+                                    " --seed " + std::to_string(opt_.seed) + " --grid " +
+                                    std::to_string(opt_.grid) + " --size " + std::to_string(size_.x) + "x" +
+                                    std::to_string(size_.y));
   std::string text = platform::formatHeader(header);
   std::uint64_t events = 0;
   for (const platform::ScriptEvent& ev : recorder_.events()) {

@@ -31,7 +31,7 @@ public:
 
   // timing: "gpu-queries" or "finish-cpu" (llvmpipe), as --bench names it.
   SessionTools(const Options& opt, glm::ivec2 size, std::string backend, std::string renderer,
-               std::string timing, bool windowed);
+               std::string timing);
 
   void setReplay(const ReplayScript* replay) { replay_ = replay; }
   // Frames a headless run does when --frames is not given: a recording's own length, a timedemo's
@@ -59,7 +59,6 @@ private:
   const Options& opt_;
   glm::ivec2 size_;
   std::string backend_, renderer_, timing_;
-  bool windowed_;
   const ReplayScript* replay_ = nullptr;
   platform::InputRecorder recorder_;
   bool recording_ = false;

@@ -178,7 +178,8 @@ TEST(Options, HelpListsEveryFlag) {
                          "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug"};
+                         "--scene", "--shader-dir", "--no-debug", "--record", "--screenshot-every", "--timedemo",
+                         "--hud-profiler"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
     // Every flag listed in help must also parse (switches alone, others with a value).
@@ -193,4 +194,22 @@ TEST(Options, HelpListsEveryFlag) {
   size_t wrapped = 0;
   for (size_t p = help.find("\n    "); p != std::string::npos; p = help.find("\n    ", p + 1)) ++wrapped;
   EXPECT_EQ(lines - wrapped, 2 + std::size(flags));
+}
+
+TEST(Options, SessionToolFlags) {
+  Options o = parseOk(
+      {"--record", "bug.txt", "--screenshot-every", "30", "frames dir", "--timedemo=demo.txt", "--hud-profiler"});
+  EXPECT_EQ(o.record, "bug.txt");
+  EXPECT_EQ(o.screenshotEvery, 30u);
+  EXPECT_EQ(o.screenshotDir, "frames dir");
+  EXPECT_EQ(o.timedemo, "demo.txt");
+  EXPECT_TRUE(o.hudProfiler);
+  o = parseOk({"--screenshot-every=5", "out"}); // the first value inline, the second after it
+  EXPECT_EQ(o.screenshotEvery, 5u);
+  EXPECT_EQ(o.screenshotDir, "out");
+  EXPECT_EQ(parseError({"--screenshot-every", "30"}), "--screenshot-every: missing value N DIR");
+  EXPECT_EQ(parseError({"--screenshot-every", "0", "d"}), "--screenshot-every: '0' is outside 1..18446744073709551615");
+  EXPECT_EQ(parseError({"--screenshot-every", "x", "d"}), "--screenshot-every: expected an integer, got 'x'");
+  EXPECT_EQ(parseError({"--screenshot-every", "3", ""}), "--screenshot-every: expected a directory");
+  EXPECT_EQ(parseError({"--record"}), "--record: missing value FILE");
 }
