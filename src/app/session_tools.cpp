@@ -179,7 +179,9 @@ bool SessionTools::afterFrame(std::uint64_t frames, Scene& scene, glm::ivec2 siz
   if (messageFrames_ > 0 && --messageFrames_ == 0)
     status_.message.clear();
   scene.setAppStatus(status_);
-  if (opt_.screenshotEvery > 0 && frames > 0 && frames % opt_.screenshotEvery == 0) {
+  // A real-time window may run several steps per frame: shoot when a multiple of N was crossed.
+  if (opt_.screenshotEvery > 0 && frames / opt_.screenshotEvery > shotFrames_ / opt_.screenshotEvery) {
+    shotFrames_ = frames;
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06llu.png", static_cast<unsigned long long>(frames));
     auto pixels = gl::readTextureRgba8TopFirst(scene.outputTexture(), size.x, size.y);

@@ -67,6 +67,7 @@ private:
   std::string defaultBase_; // F6 without --record: terranaut-rec-<UTC time>.txt in the working directory
   AppStatus status_;
   int messageFrames_ = 0;
+  std::uint64_t shotFrames_ = 0; // steps done at the last --screenshot-every image
   std::vector<double> frameMs_;
   Clock::time_point start_, last_;
 };
