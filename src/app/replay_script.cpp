@@ -2,10 +2,10 @@
 #include "app/replay_script.h"
 
 #include "app/build_info.h"
+#include "io/message_text.h"
+#include "io/safe_read.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace terranaut::app {
 
@@ -18,22 +18,21 @@ platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size) {
 
 std::optional<ReplayScript> loadReplayScript(const std::string& path, const Options& opt, glm::ivec2 size,
                                              std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    error = path + ": cannot read input script";
+  // The same bounded read and message as platform::loadInputScript, keeping the text for the header.
+  std::string text;
+  const std::string name = io::printable(path);
+  if (const io::ReadOutcome read = io::readRegularFile(path, platform::kMaxInputScriptBytes, text);
+      !read.ok()) {
+    error = name + ": cannot read input script: " + read.problem;
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  auto parsed = platform::parseInputScript(text, path);
+  auto parsed = platform::parseInputScript(text, name);
   if (!parsed.ok()) {
     error = parsed.error;
     return std::nullopt;
   }
   const std::size_t events = parsed.script.events.size();
-  ReplayScript r{std::move(parsed.script), platform::parseRecordingInfo(text, path, events)};
+  ReplayScript r{std::move(parsed.script), platform::parseRecordingInfo(text, name, events)};
   if (!r.info.ok()) {
     error = r.info.error;
     return std::nullopt;
@@ -45,7 +44,7 @@ std::optional<ReplayScript> loadReplayScript(const std::string& path, const Opti
       for (const auto& d : diffs)
         line += (line.empty() ? "" : ", ") + d;
       std::fprintf(stderr, "terranaut: warning: %s was recorded with %s; the replay may differ\n",
-                   path.c_str(), line.c_str());
+                   name.c_str(), io::printable(line).c_str());
     }
   }
   return r;
