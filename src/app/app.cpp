@@ -18,6 +18,7 @@
 #include "gl/program.h"
 #include "gl/program_cache.h"
 #include "gl/readback.h"
+#include "planet/planet_density.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
 
@@ -251,8 +252,7 @@ int runApp(int argc, const char* const* argv) {
                                  : opt.bench ? std::string(TERRANAUT_SOURCE_DIR "/assets/scripts/bench.txt")
                                              : "";
   if (!scriptPath.empty()) {
-    const glm::ivec2 requested = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
-    replay = loadReplayScript(scriptPath, opt, requested, why);
+    replay = loadReplayScript(scriptPath, why);
     if (!replay) {
       std::fprintf(stderr, "terranaut: %s\n", why.c_str());
       return kExitAsset;
@@ -326,7 +326,7 @@ int runApp(int argc, const char* const* argv) {
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  SessionTools tools(opt, size, rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
+  SessionTools tools(opt, size, planet::resolveGrid(opt.grid, rc.caps.software), rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
   tools.setReplay(replay ? &*replay : nullptr);
   int rcode = windowed ? runWindowed(rc, *scene, script, tools) : runHeadless(rc, *scene, script, size, tools);
   scene.reset();

@@ -9,15 +9,14 @@
 
 namespace terranaut::app {
 
-platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size) {
+platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid) {
   return {{"build", buildVersion()},
           {"seed", std::to_string(opt.seed)},
-          {"grid", std::to_string(opt.grid)},
+          {"grid", std::to_string(grid)},
           {"size", std::to_string(size.x) + "x" + std::to_string(size.y)}};
 }
 
-std::optional<ReplayScript> loadReplayScript(const std::string& path, const Options& opt, glm::ivec2 size,
-                                             std::string& error) {
+std::optional<ReplayScript> loadReplayScript(const std::string& path, std::string& error) {
   // The same bounded read and message as platform::loadInputScript, keeping the text for the header.
   std::string text;
   const std::string name = io::printable(path);
@@ -37,17 +36,20 @@ std::optional<ReplayScript> loadReplayScript(const std::string& path, const Opti
     error = r.info.error;
     return std::nullopt;
   }
-  if (r.info.isRecording) {
-    const auto diffs = platform::headerDifferences(r.info.header, currentHeader(opt, size));
-    if (!diffs.empty()) {
-      std::string line;
-      for (const auto& d : diffs)
-        line += (line.empty() ? "" : ", ") + d;
-      std::fprintf(stderr, "terranaut: warning: %s was recorded with %s; the replay may differ\n",
-                   name.c_str(), io::printable(line).c_str());
-    }
-  }
   return r;
+}
+
+void warnHeaderDifferences(const ReplayScript& replay, const platform::RecordingHeader& current) {
+  if (!replay.info.isRecording)
+    return;
+  const auto diffs = platform::headerDifferences(replay.info.header, current);
+  if (diffs.empty())
+    return;
+  std::string line;
+  for (const auto& d : diffs)
+    line += (line.empty() ? "" : ", ") + d;
+  std::fprintf(stderr, "terranaut: warning: %s was recorded with %s; the replay may differ\n",
+               replay.script.source.c_str(), io::printable(line).c_str());
 }
 
 } // namespace terranaut::app

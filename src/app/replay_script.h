@@ -19,12 +19,14 @@ struct ReplayScript {
   platform::RecordingInfo info; // info.isRecording false for a hand-written script
 };
 
-// The header this run would write (and compares a replayed recording against).
-platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size);
+// The header this run would write (and compares a replayed recording against); `grid` is the resolved
+// density size (--grid, else by machine: planet::resolveGrid).
+platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid);
+
+// One stderr warning line naming every header field of a replayed recording that differs from this run.
+void warnHeaderDifferences(const ReplayScript& replay, const platform::RecordingHeader& current);
 
 // nullopt + `error` ("file:line: ...") when the file is unreadable, malformed or a truncated recording.
-// Header differences are printed to stderr as one warning line.
-std::optional<ReplayScript> loadReplayScript(const std::string& path, const Options& opt, glm::ivec2 size,
-                                             std::string& error);
+std::optional<ReplayScript> loadReplayScript(const std::string& path, std::string& error);
 
 } // namespace terranaut::app

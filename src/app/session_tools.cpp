@@ -78,9 +78,9 @@ bool SessionTools::checkOutputs(const Options& opt, std::string& why) {
   return true;
 }
 
-SessionTools::SessionTools(const Options& opt, glm::ivec2 size, std::string backend, std::string renderer,
-                           std::string timing)
-    : opt_(opt), size_(size), backend_(std::move(backend)), renderer_(std::move(renderer)),
+SessionTools::SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string backend,
+                           std::string renderer, std::string timing)
+    : opt_(opt), size_(size), grid_(grid), backend_(std::move(backend)), renderer_(std::move(renderer)),
       timing_(std::move(timing)), recorder_({GLFW_KEY_F6}) {
   std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -92,6 +92,12 @@ SessionTools::SessionTools(const Options& opt, glm::ivec2 size, std::string back
     status_.recording = true;
   }
   start_ = last_ = Clock::now();
+}
+
+void SessionTools::setReplay(const ReplayScript* replay) {
+  replay_ = replay;
+  if (replay_)
+    warnHeaderDifferences(*replay_, currentHeader(opt_, size_, grid_));
 }
 
 std::optional<std::uint64_t> SessionTools::defaultFrames() const {
@@ -131,13 +137,13 @@ bool SessionTools::startRecording(std::uint64_t frame, std::string& why) {
 
 bool SessionTools::stopRecording(std::uint64_t frames, const Scene& scene, std::string& error) {
   const std::string path = nextRecordPath();
-  platform::RecordingHeader header = currentHeader(opt_, size_);
+  platform::RecordingHeader header = currentHeader(opt_, size_, grid_);
   header.emplace_back("backend", backend_);
   // rec_from: where REC went on (F6); the file still holds every step from 0, which a replay needs.
   header.emplace_back("rec_from", std::to_string(recFrom_));
   header.emplace_back("replay", "terranaut --headless --script " + fs::path(path).filename().string() +
                                     " --seed " + std::to_string(opt_.seed) + " --grid " +
-                                    std::to_string(opt_.grid) + " --size " + std::to_string(size_.x) + "x" +
+                                    std::to_string(grid_) + " --size " + std::to_string(size_.x) + "x" +
                                     std::to_string(size_.y));
   std::string text = platform::formatHeader(header);
   std::uint64_t events = 0;

@@ -30,10 +30,12 @@ public:
   static bool checkOutputs(const Options& opt, std::string& why);
 
   // timing: "gpu-queries" or "finish-cpu" (llvmpipe), as --bench names it.
-  SessionTools(const Options& opt, glm::ivec2 size, std::string backend, std::string renderer,
+  // grid: the resolved density size (planet::resolveGrid), which the header records.
+  SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string backend, std::string renderer,
                std::string timing);
 
-  void setReplay(const ReplayScript* replay) { replay_ = replay; }
+  // The script this run replays (null: none); warns once about header fields that differ.
+  void setReplay(const ReplayScript* replay);
   // Frames a headless run does when --frames is not given: a recording's own length, a timedemo's
   // script length; nullopt: the caller's default.
   std::optional<std::uint64_t> defaultFrames() const;
@@ -58,6 +60,7 @@ private:
 
   const Options& opt_;
   glm::ivec2 size_;
+  int grid_;
   std::string backend_, renderer_, timing_;
   const ReplayScript* replay_ = nullptr;
   platform::InputRecorder recorder_;

@@ -66,8 +66,7 @@ TEST(RecordReplay, ScriptedWindowSessionReplaysHeadlessToTheSameStateAndImage) {
       << log;
   const json win = readJson(winState);
   ASSERT_EQ(win["backend"], "glfw") << "the session must come from the window path";
-  // The window run's own GL error count is left to the window test (issue 10: the splash HUD's
-  // glUseProgram error, present without recording); the replays below must have none.
+  EXPECT_EQ(win["gl_debug_errors"], 0);
   EXPECT_GT(win["march_count"].get<int>(), 5) << "the session sculpts";
   const std::string text = slurp(rec);
   EXPECT_EQ(text.rfind("# terranaut recording 1\n", 0), 0u) << text.substr(0, 200);
