@@ -18,6 +18,7 @@
 #include "gl/program.h"
 #include "gl/program_cache.h"
 #include "gl/readback.h"
+#include "passes/quality.h"
 #include "planet/planet_density.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
@@ -326,7 +327,10 @@ int runApp(int argc, const char* const* argv) {
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  SessionTools tools(opt, size, planet::resolveGrid(opt.grid, rc.caps.software), rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
+  std::optional<passes::Quality> quality;
+  if (opt.quality) quality = static_cast<passes::Quality>(static_cast<int>(*opt.quality)); // static_assert: game_scene.cpp
+  SessionTools tools(opt, size, planet::resolveGrid(opt.grid, rc.caps.software),
+                     std::string(passes::qualityName(passes::defaultQuality(quality, rc.caps.software))), rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
   tools.setReplay(replay ? &*replay : nullptr);
   int rcode = windowed ? runWindowed(rc, *scene, script, tools) : runHeadless(rc, *scene, script, size, tools);
   scene.reset();

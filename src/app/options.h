@@ -15,6 +15,7 @@ enum class Backend { Auto, Glfw, Egl, OSMesa };
 enum class AstronautFix { None, Fbx2Gltf };
 enum class DebugView { Final, Albedo, Normal, Depth, Shadow, Cascades, Sky, Lit, Ao, Motion };
 enum class SceneKind { Game, Pattern };
+enum class QualityLevel { Low, Medium, High }; // mirrors passes::Quality (src/passes/quality.h)
 
 inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMinGrid = 32;
@@ -61,6 +62,7 @@ struct Options {
   SceneKind scene = SceneKind::Game;
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
+  std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
   // Issue 18: session recording, periodic screenshots, timedemo, profiler overlay.
   std::string record;                 // --record FILE: write the session's input script
   std::uint64_t screenshotEvery = 0;  // --screenshot-every N DIR (0: off)
@@ -89,5 +91,6 @@ std::string_view backendName(Backend b);
 std::string_view debugViewName(DebugView v);
 std::string_view sceneName(SceneKind s);
 std::string_view astronautFixName(AstronautFix f);
+std::string_view qualityLevelName(QualityLevel q);
 
 } // namespace terranaut::app

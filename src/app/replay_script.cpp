@@ -9,10 +9,12 @@
 
 namespace terranaut::app {
 
-platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid) {
+platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid,
+                                        const std::string& quality) {
   return {{"build", buildVersion()},
           {"seed", std::to_string(opt.seed)},
           {"grid", std::to_string(grid)},
+          {"quality", quality},
           {"size", std::to_string(size.x) + "x" + std::to_string(size.y)}};
 }
 

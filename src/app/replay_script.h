@@ -19,9 +19,10 @@ struct ReplayScript {
   platform::RecordingInfo info; // info.isRecording false for a hand-written script
 };
 
-// The header this run would write (and compares a replayed recording against); `grid` is the resolved
-// density size (--grid, else by machine: planet::resolveGrid).
-platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid);
+// The header this run would write (and compares a replayed recording against); `grid` and `quality`
+// are the resolved density size and preset (--grid / --quality, else by machine).
+platform::RecordingHeader currentHeader(const Options& opt, glm::ivec2 size, int grid,
+                                        const std::string& quality);
 
 // One stderr warning line naming every header field of a replayed recording that differs from this run.
 void warnHeaderDifferences(const ReplayScript& replay, const platform::RecordingHeader& current);

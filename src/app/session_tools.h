@@ -30,9 +30,9 @@ public:
   static bool checkOutputs(const Options& opt, std::string& why);
 
   // timing: "gpu-queries" or "finish-cpu" (llvmpipe), as --bench names it.
-  // grid: the resolved density size (planet::resolveGrid), which the header records.
-  SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string backend, std::string renderer,
-               std::string timing);
+  // grid, quality: the resolved density size and quality preset, which the header records.
+  SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string quality, std::string backend,
+               std::string renderer, std::string timing);
 
   // The script this run replays (null: none); warns once about header fields that differ.
   void setReplay(const ReplayScript* replay);
@@ -61,6 +61,7 @@ private:
   const Options& opt_;
   glm::ivec2 size_;
   int grid_;
+  std::string quality_;
   std::string backend_, renderer_, timing_;
   const ReplayScript* replay_ = nullptr;
   platform::InputRecorder recorder_;

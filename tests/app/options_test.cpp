@@ -178,7 +178,7 @@ TEST(Options, HelpListsEveryFlag) {
                          "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug", "--record", "--screenshot-every", "--timedemo",
+                         "--scene", "--shader-dir", "--no-debug", "--quality", "--record", "--screenshot-every", "--timedemo",
                          "--hud-profiler"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
