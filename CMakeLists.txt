@@ -84,6 +84,13 @@ target_compile_definitions(terranaut_core PUBLIC
 target_link_libraries(terranaut_core PUBLIC glad glm::glm glfw PkgConfig::EGL imgui_backends TinyGLTF::TinyGLTF PkgConfig::STB
   PkgConfig::ZSTD PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 
+# Build version for recordings' headers: git describe, refreshed every build (cmake/build_version.cmake).
+add_custom_target(terranaut_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/terranaut_version.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/terranaut_version.h)
+add_dependencies(terranaut_core terranaut_version)
+
 add_executable(terranaut ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 target_compile_options(terranaut PRIVATE ${TERRANAUT_WARNINGS})
 target_link_libraries(terranaut PRIVATE terranaut_core)

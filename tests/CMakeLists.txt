@@ -22,7 +22,7 @@ foreach(module io platform gl render_graph passes planet astronaut game app tool
       ENVIRONMENT_MODIFICATION "XDG_DATA_HOME=set:${CMAKE_BINARY_DIR}/test_output/xdg" TIMEOUT 600 LABELS ${module}
       DISCOVERY_TIMEOUT 60)
     # End-to-end tests run the game and the tools binaries.
-    add_dependencies(test_${module} terranaut imgdiff make_astronaut)
+    add_dependencies(test_${module} terranaut imgdiff make_astronaut contact_sheet)
   endif()
 endforeach()
 

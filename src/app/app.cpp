@@ -12,12 +12,15 @@
 #include "app/options.h"
 #include "app/output_check.h"
 #include "app/scene_factory.h"
+#include "app/session_tools.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/program_cache.h"
 #include "gl/readback.h"
+#include "passes/quality.h"
+#include "planet/planet_density.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
 #include "io/atomic_write.h"
@@ -113,21 +116,29 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
   return kExitOk;
 }
 
-int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, glm::ivec2 size) {
-  const long frames = static_cast<long>(rc.opt.frames.value_or(rc.opt.bench ? 120 : 1));
+int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, glm::ivec2 size,
+                SessionTools& tools) {
+  const long frames = static_cast<long>(rc.opt.frames.value_or(tools.defaultFrames().value_or(rc.opt.bench ? 120 : 1)));
   platform::InputState input;
   input.cursorCaptured = true; // scripted mouse deltas always steer the camera
   std::string trace;
+  std::string err;
   const auto t0 = std::chrono::steady_clock::now();
   ProgressLine progress(frames, frames > 1 && ProgressLine::stderrIsTerminal());
   rc.startup.mark("first frame");
+  tools.startClock();
   for (long f = 0; f < frames; ++f) {
     if (script) script->apply(static_cast<std::uint64_t>(f), input);
+    tools.beforeStep(static_cast<std::uint64_t>(f), input, true, scene);
     scene.step(input, FixedTimestep::kDt);
     input.endFrame();
     scene.render(size);
     scene.drawHud(0.0);
     if (f == 0) rc.startup.finish();
+    if (!tools.afterFrame(static_cast<std::uint64_t>(f + 1), scene, size, err)) {
+      std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+      return kExitAsset;
+    }
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(f), scene);
     progress.update(f + 1);
   }
@@ -135,12 +146,18 @@ int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   // Wall time is reported (smoke tables), never fed to the simulation.
   g_msPerFrame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
                  static_cast<double>(std::max(1L, frames));
+  if (!tools.finish(static_cast<std::uint64_t>(frames), scene, err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
+  }
   return writeOutputs(rc, scene, frames, size, trace);
 }
 
-int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script) {
+int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, SessionTools& tools) {
   GLFWwindow* win = rc.ctx.window();
   platform::InputState input;
+  const std::optional<std::uint64_t> frameLimit = rc.opt.frames ? rc.opt.frames : tools.defaultFrames();
+  std::string err;
   GlfwInput glfwInput(win, input);
   // A replayed script steers the camera and sculpts from its first event, as in headless runs,
   // instead of its first click only capturing the cursor.
@@ -164,10 +181,13 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     }
     double now = glfwGetTime();
     auto t0 = std::chrono::steady_clock::now();
-    int steps = clock.advance(now - last);
+    // A scripted window is a replay: one step per rendered frame, so it renders exactly what the
+    // same script renders headless (TAA, exposure and the frame count see the same steps).
+    int steps = script ? 1 : clock.advance(now - last);
     last = now;
     for (int i = 0; i < steps; ++i) {
       if (script) script->apply(frame, input);
+      tools.beforeStep(frame, input, input.cursorCaptured, scene);
       scene.step(input, FixedTimestep::kDt);
       input.endFrame();
       ++frame;
@@ -181,8 +201,16 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     rc.ctx.swapBuffers();
     if (rendered == 0) rc.startup.finish();
     ++rendered;
+    if (!tools.afterFrame(frame, scene, size, err)) {
+      std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+      return kExitAsset;
+    }
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(frame), scene);
-    if (rc.opt.frames && frame >= *rc.opt.frames) break;
+    if (frameLimit && frame >= *frameLimit) break;
+  }
+  if (!tools.finish(frame, scene, err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
   }
   glFinish();
   g_msPerFrame = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
@@ -209,16 +237,24 @@ static int runAppUnchecked(int argc, const char* const* argv) {
     std::fprintf(stderr, "terranaut: %s\n", why.c_str());
     return kExitUsage;
   }
+  std::string why;
+  if (!SessionTools::checkOutputs(opt, why)) {
+    std::fprintf(stderr, "terranaut: %s\n", why.c_str());
+    return kExitUsage;
+  }
   std::optional<platform::ScriptPlayer> script;
-  const std::string scriptPath =
-      !opt.script.empty() ? opt.script : (opt.bench ? std::string(TERRANAUT_SOURCE_DIR "/assets/scripts/bench.txt") : "");
+  std::optional<ReplayScript> replay;
+  const std::string scriptPath = !opt.script.empty()     ? opt.script
+                                 : !opt.timedemo.empty() ? opt.timedemo
+                                 : opt.bench ? std::string(TERRANAUT_SOURCE_DIR "/assets/scripts/bench.txt")
+                                             : "";
   if (!scriptPath.empty()) {
-    auto s = platform::loadInputScript(scriptPath);
-    if (!s.ok()) {
-      std::fprintf(stderr, "terranaut: %s\n", s.error.c_str());
+    replay = loadReplayScript(scriptPath, why);
+    if (!replay) {
+      std::fprintf(stderr, "terranaut: %s\n", why.c_str());
       return kExitAsset;
     }
-    script.emplace(std::move(s.script));
+    script.emplace(replay->script);
   }
   std::unique_ptr<gl::ShaderLoader> shaders;
   try {
@@ -230,7 +266,7 @@ static int runAppUnchecked(int argc, const char* const* argv) {
 
   platform::ContextRequest req;
   req.backend = toPlatform(opt.backend);
-  req.headless = opt.headless || opt.bench || opt.glInfo;
+  req.headless = opt.headless || opt.bench || opt.glInfo || !opt.timedemo.empty();
   req.size = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
   req.debug = !opt.noDebug;
   platform::ContextError cerr;
@@ -287,12 +323,18 @@ static int runAppUnchecked(int argc, const char* const* argv) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;
   }
-  if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench) {
+  if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
+  std::optional<passes::Quality> quality;
+  if (opt.quality) quality = static_cast<passes::Quality>(static_cast<int>(*opt.quality)); // static_assert: game_scene.cpp
+  SessionTools tools(opt, size, planet::resolveGrid(opt.grid, rc.caps.software),
+                     std::string(passes::qualityName(passes::defaultQuality(quality, rc.caps.software))), rc.backend,
+                     rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
+  tools.setReplay(replay ? &*replay : nullptr);
   int rcode = kExitOk;
   try {
-    rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+    rcode = windowed ? runWindowed(rc, *scene, script, tools) : runHeadless(rc, *scene, script, size, tools);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "terranaut: out of memory running at %dx%d\n", size.x, size.y);
     rcode = kExitGl;

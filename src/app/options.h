@@ -68,6 +68,12 @@ struct Options {
   std::string load;     // --load FILE: start from this save
   std::string dataDir;  // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
   std::optional<bool> autosave; // --autosave on|off; unset: on in a window, off headless
+  // Issue 18: session recording, periodic screenshots, timedemo, profiler overlay.
+  std::string record;                 // --record FILE: write the session's input script
+  std::uint64_t screenshotEvery = 0;  // --screenshot-every N DIR (0: off)
+  std::string screenshotDir;
+  std::string timedemo;               // --timedemo FILE: replay headless as fast as possible, report timings
+  bool hudProfiler = false;           // --hud-profiler: draw the F3 profiler in headless images too
 };
 
 // Either options or a one-line usage error naming the flag; the caller prints it and exits 2.

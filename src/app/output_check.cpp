@@ -51,11 +51,12 @@ std::string checkOne(const NamedPath& out) {
 
 std::vector<NamedPath> outputPaths(const Options& o) {
   return {{"--screenshot", o.screenshot}, {"--dump-state", o.dumpState},        {"--trace", o.trace},
-          {"--export-mesh", o.exportMesh}, {"--export-density", o.exportDensity}, {"--dump-graph", o.dumpGraph}};
+          {"--export-mesh", o.exportMesh}, {"--export-density", o.exportDensity}, {"--dump-graph", o.dumpGraph},
+          {"--record", o.record}};
 }
 
 std::vector<NamedPath> inputPaths(const Options& o) {
-  return {{"--script", o.script}, {"--view-model", o.viewModel}, {"--astronaut", o.astronaut}};
+  return {{"--script", o.script}, {"--view-model", o.viewModel}, {"--astronaut", o.astronaut}, {"--timedemo", o.timedemo}};
 }
 
 std::string checkOutputPaths(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
