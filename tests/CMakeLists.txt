@@ -45,3 +45,10 @@ add_test(NAME gltf_corpus_sanitized
   COMMAND gltf_corpus_sanitized ${CMAKE_SOURCE_DIR}/tests/data/gltf_broken ${ASTRONAUT_GOOD_MODELS} ${CMAKE_SOURCE_DIR}/assets/astronaut.glb
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # --- end astronaut block ----------------------------------------------------------------------------
+
+# --- game feel: scripted playtest sessions over seeds 1-20, goal thresholds (owner: issue 16) -------
+# No GL: the sessions run on the engine-free Simulation (~15 s CPU). --check-movement fails on stuck
+# time, spawn aim, astronaut screen coverage and the spawn camera under the cloud base.
+add_test(NAME playtest_ci COMMAND playtest --seeds 1-20 --quick --check-movement)
+set_tests_properties(playtest_ci PROPERTIES TIMEOUT 300 LABELS game)
+# --- end game feel block -----------------------------------------------------------------------------

@@ -10,14 +10,17 @@ namespace terranaut::game {
 
 namespace {
 
-nlohmann::json vec3Json(glm::vec3 v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json vec3Json(glm::vec3 v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 // Spawn facing away from the sun's azimuth reference (world X), so the first view is lit from behind.
 const glm::vec3 kSpawnHeadingHint{-1.0f, 0.0f, 0.0f};
 
 } // namespace
 
-Simulation::Simulation(const SimOptions& options) : options_(options), seed_(options.seed), density_(options.grid) {
+Simulation::Simulation(const SimOptions& options)
+    : options_(options), seed_(options.seed), density_(options.grid) {
   density_.generate(seed_);
   exposure_ = options.noExposure ? ExposureMode::Fixed : ExposureMode::Auto;
   respawn();
@@ -31,10 +34,24 @@ Simulation::Simulation(const SimOptions& options, planet::PlanetDensity&& densit
 
 void Simulation::respawn() {
   SpawnPoint spawn = findSpawn(density_);
-  controller_.placeAt(density_, spawn.up, kSpawnHeadingHint);
-  const ControllerState& s = controller_.state();
-  camera_.reset(s.up, s.heading);
-  camera_.update(density_, s.position, s.up, 0.0f);
+  // The first facing whose crosshair meets the ground within brush reach (issue 16: the first click
+  // must sculpt), trying the default and then turns of 45 degrees to either side.
+  const glm::vec3 up = glm::normalize(spawn.up);
+  for (int k = 0; k < 8; ++k) {
+    const float turn = (k % 2 == 1 ? 1.0f : -1.0f) * static_cast<float>((k + 1) / 2) * 0.785398163f;
+    controller_.placeAt(density_, spawn.up,
+                        rotateAbout(transportTangent(kSpawnHeadingHint, up, {0, 1, 0}), up, turn));
+    const ControllerState& s = controller_.state();
+    camera_.reset(s.up, s.heading);
+    camera_.update(density_, s.position, s.up, 0.0f);
+    if (density_.raycast(camera_.position(), camera_.forward(), kBrushMaxDistance))
+      break;
+    if (k == 7) { // nowhere: keep the default facing
+      controller_.placeAt(density_, spawn.up, kSpawnHeadingHint);
+      camera_.reset(controller_.state().up, controller_.state().heading);
+      camera_.update(density_, controller_.state().position, controller_.state().up, 0.0f);
+    }
+  }
   refreshSun();
 }
 
@@ -45,18 +62,26 @@ void Simulation::regenerate() {
   respawn();
 }
 
-void Simulation::refreshSun() { towardSun_ = towardSun(controller_.state().up); }
+void Simulation::refreshSun() {
+  towardSun_ = towardSun(controller_.state().up);
+}
 
 void Simulation::step(const platform::InputState& in, float dt) {
   ++frame_;
-  if (in.pressed(GLFW_KEY_E)) exposure_ = exposure_ == ExposureMode::Auto ? ExposureMode::Fixed : ExposureMode::Auto;
-  if (in.pressed(GLFW_KEY_R)) regenerate();
-  if (in.pressed(GLFW_KEY_LEFT_BRACKET)) brush_.shrink();
-  if (in.pressed(GLFW_KEY_RIGHT_BRACKET)) brush_.grow();
+  if (in.pressed(GLFW_KEY_E))
+    exposure_ = exposure_ == ExposureMode::Auto ? ExposureMode::Fixed : ExposureMode::Auto;
+  if (in.pressed(GLFW_KEY_R))
+    regenerate();
+  if (in.pressed(GLFW_KEY_LEFT_BRACKET))
+    brush_.shrink();
+  if (in.pressed(GLFW_KEY_RIGHT_BRACKET))
+    brush_.grow();
 
   const bool live = in.cursorCaptured || options_.scriptDriven;
-  if (live) camera_.look(in.mouseDelta);
-  if (in.wheel != 0.0f) camera_.zoom(in.wheel);
+  if (live)
+    camera_.look(in.mouseDelta);
+  if (in.wheel != 0.0f)
+    camera_.zoom(in.wheel);
 
   MoveInput move;
   move.forward = (in.down(GLFW_KEY_W) ? 1.0f : 0.0f) - (in.down(GLFW_KEY_S) ? 1.0f : 0.0f);
@@ -72,6 +97,10 @@ void Simulation::step(const platform::InputState& in, float dt) {
   const bool add = live && in.button(platform::MouseButton::Left);
   const bool carve = live && in.button(platform::MouseButton::Right);
   brushHit_ = brush_.update(density_, camera_.position(), camera_.forward(), add, carve, dt);
+  // An edit can grow terrain round the camera: resolve the arm again against the edited field (a tiny
+  // dt, so the smoothing does not advance twice in one step).
+  if (brushHit_.edited)
+    camera_.update(density_, s.position, s.up, 1e-4f);
 
   refreshSun();
   bakeThisFrame_ = bakeGate_.update(towardSun_);
@@ -92,22 +121,30 @@ void writeDumpState(const Simulation& sim, nlohmann::json& out) {
   out["frame"] = sim.frame();
   out["seed"] = sim.seed();
   out["astronaut"] = {
-      {"position", vec3Json(s.position)}, {"up", vec3Json(s.up)},
-      {"heading", vec3Json(s.heading)},   {"velocity", vec3Json(s.velocity)},
-      {"grounded", s.grounded},           {"latitude_deg", latLon.x},
+      {"position", vec3Json(s.position)},
+      {"up", vec3Json(s.up)},
+      {"heading", vec3Json(s.heading)},
+      {"velocity", vec3Json(s.velocity)},
+      {"grounded", s.grounded},
+      {"latitude_deg", latLon.x},
       {"longitude_deg", latLon.y},
-      {"gait", {{"grounded", g.grounded}, {"jumping", g.jumping}, {"ground_speed", g.groundSpeed}, {"running", g.running}}},
+      {"gait",
+       {{"grounded", g.grounded},
+        {"jumping", g.jumping},
+        {"ground_speed", g.groundSpeed},
+        {"running", g.running}}},
   };
   out["camera"] = {
-      {"position", vec3Json(cam.position())}, {"forward", vec3Json(cam.forward())},
-      {"yaw", cam.yaw()},                     {"pitch", cam.pitch()},
-      {"distance", cam.distance()},           {"actual_distance", cam.actualDistance()},
+      {"position", vec3Json(cam.position())},
+      {"forward", vec3Json(cam.forward())},
+      {"yaw", cam.yaw()},
+      {"pitch", cam.pitch()},
+      {"distance", cam.distance()},
+      {"actual_distance", cam.actualDistance()},
   };
   out["brush"] = {
-      {"radius", sim.brush().radius()},
-      {"mode", sim.brush().mode() == BrushMode::Add ? "add" : "carve"},
-      {"hit_valid", hit.valid},
-      {"hit_position", vec3Json(hit.position)},
+      {"radius", sim.brush().radius()}, {"mode", sim.brush().mode() == BrushMode::Add ? "add" : "carve"},
+      {"hit_valid", hit.valid},         {"hit_position", vec3Json(hit.position)},
       {"hit_distance", hit.distance},
   };
   out["sun"] = {{"direction", vec3Json(sim.sunDirection())}, {"toward_sun", vec3Json(sim.towardSunDir())}};

@@ -1,6 +1,8 @@
-// OrbitCamera: yaw/pitch in the tangent frame, basis-built rotation, occlusion pull-in.
+// OrbitCamera: yaw/pitch in the tangent frame, basis-built rotation, shoulder offset, sphere-cast
+// arm with a swing-up that keeps the minimum distance, smoothed pivot height.
 #include "game/orbit_camera.h"
 
+#include "game/framing.h"
 #include "game/planet_controller.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +17,9 @@ void OrbitCamera::reset(glm::vec3 up, glm::vec3 forwardTangent) {
   yaw_ = 0.0f;
   pitch_ = kCamDefaultPitch;
   actualDistance_ = distance_;
+  lift_ = 0.0f;
+  swing_ = 0.0f;
+  pivotHeight_ = -1.0f;
   occluded_ = false;
 }
 
@@ -23,14 +28,18 @@ void OrbitCamera::look(glm::vec2 d) {
   pitch_ = std::clamp(pitch_ + d.y * kMouseSensitivity, kCamPitchMin, kCamPitchMax);
 }
 
-void OrbitCamera::zoom(float wheelSteps) { setDistance(distance_ - wheelSteps * kWheelStep); }
+void OrbitCamera::zoom(float wheelSteps) {
+  setDistance(distance_ - wheelSteps * kWheelStep);
+}
 
 void OrbitCamera::setYawPitch(float yaw, float pitch) {
   yaw_ = std::remainder(yaw, 6.28318530718f);
   pitch_ = std::clamp(pitch, kCamPitchMin, kCamPitchMax);
 }
 
-void OrbitCamera::setDistance(float d) { distance_ = std::clamp(d, kCamMinDistance, kCamMaxDistance); }
+void OrbitCamera::setDistance(float d) {
+  distance_ = std::clamp(d, kCamMinDistance, kCamMaxDistance);
+}
 
 glm::vec3 OrbitCamera::moveForward(glm::vec3 up) const {
   glm::vec3 ref = transportTangent(reference_, up, forward_);
@@ -38,29 +47,120 @@ glm::vec3 OrbitCamera::moveForward(glm::vec3 up) const {
   return transportTangent(ref * std::cos(yaw_) + glm::cross(up, ref) * std::sin(yaw_), up, ref);
 }
 
-glm::vec3 OrbitCamera::moveRight(glm::vec3 up) const { return glm::normalize(glm::cross(moveForward(up), up)); }
+glm::vec3 OrbitCamera::moveRight(glm::vec3 up) const {
+  return glm::normalize(glm::cross(moveForward(up), up));
+}
 
-void OrbitCamera::update(const planet::PlanetDensity& density, glm::vec3 footPosition, glm::vec3 up, float dt) {
+glm::vec3 OrbitCamera::armDirection(glm::vec3 h, glm::vec3 up, float pitch) const {
+  return glm::normalize(-h * std::cos(pitch) + up * std::sin(pitch));
+}
+
+float OrbitCamera::castArm(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 dir,
+                           glm::vec3 side, float maxLen) const {
+  // The sphere as its centre ray plus four rays on its rim: thin ridges between them are narrower
+  // than a density cell, which the trilinear field blurs anyway.
+  const glm::vec3 across = glm::normalize(glm::cross(side, dir));
+  const glm::vec3 offsets[5] = {glm::vec3(0.0f), side * kCamProbeRadius, -side * kCamProbeRadius,
+                                across * kCamProbeRadius, -across * kCamProbeRadius};
+  float clear = maxLen;
+  for (const glm::vec3& o : offsets) {
+    // A rim ray starting inside terrain (the head brushing a wall) says nothing about the arm.
+    if (o != glm::vec3(0.0f) && density.sampleDensity(from + o) < 0.0f)
+      continue;
+    if (auto hit = density.raycast(from + o, dir, maxLen + kCamCollisionMargin))
+      clear = std::min(clear, hit->distance - kCamCollisionMargin);
+  }
+  return std::max(clear, 0.0f);
+}
+
+void OrbitCamera::update(const planet::PlanetDensity& density, glm::vec3 footPosition, glm::vec3 up,
+                         float dt) {
   reference_ = transportTangent(reference_, up, forward_);
   const glm::vec3 h = moveForward(up);
-  const glm::vec3 back = glm::normalize(-h * std::cos(pitch_) + up * std::sin(pitch_));
-  target_ = footPosition + up * kLookHeight;
+  const glm::vec3 side = glm::normalize(glm::cross(h, up));
+  const bool snap = !(dt > 0.0f);
 
-  // Terrain between the head and the wanted spot: stand just in front of the first hit.
-  float allowed = distance_;
-  auto hit = density.raycast(target_, back, distance_ + kCamCollisionMargin);
-  occluded_ = hit.has_value();
-  if (hit) allowed = std::clamp(hit->distance - kCamCollisionMargin, kCamMinPulledDistance, distance_);
-  if (allowed < actualDistance_) {
-    actualDistance_ = allowed; // snap in: never show the inside of a hill
+  // Pivot: the head, its height low-passed so stepping over rough ground does not shake the view.
+  const float r = glm::length(footPosition);
+  if (snap || pivotHeight_ < 0.0f) {
+    pivotHeight_ = r;
   } else {
-    actualDistance_ += (allowed - actualDistance_) * (1.0f - std::exp(-kCamReturnRate * dt));
+    pivotHeight_ += (r - pivotHeight_) * (1.0f - std::exp(-kCamPivotRate * dt));
+    pivotHeight_ = std::clamp(pivotHeight_, r - kCamPivotLag, r + kCamPivotLag);
+  }
+  target_ = up * (pivotHeight_ + kLookHeight);
+
+  // The lowest swing up (from the player's pitch) that leaves the arm at least the minimum length;
+  // if no pitch does (a wall right behind the head), the arm also swings round the head. If nothing
+  // fits round the smoothed pivot (it lags a landing, up under a ceiling), the pivot snaps to the head.
+  const float minArm = std::min(kCamHelmetMinDistance, distance_);
+  float neededLift = 0.0f, neededSwing = 0.0f;
+  bool found = false;
+  glm::vec3 from = target_;
+  for (int attempt = 0; attempt < 2 && !found; ++attempt) {
+    if (attempt == 1) {
+      if (pivotHeight_ == r)
+        break;
+      pivotHeight_ = r;
+      target_ = up * (pivotHeight_ + kLookHeight);
+    }
+    // Over the right shoulder, unless terrain stands right there.
+    float shoulder = kCamShoulder;
+    if (auto hit = density.raycast(target_, side, kCamShoulder + kCamProbeRadius))
+      shoulder = std::max(0.0f, hit->distance - kCamProbeRadius);
+    from = target_ + side * shoulder;
+    float best = -1.0f;
+    for (float swing : {0.0f, 0.6f, -0.6f, 1.2f, -1.2f, 1.9f, -1.9f, 3.14159265f}) {
+      const glm::vec3 hs = rotateAbout(h, up, swing);
+      for (float l = 0.0f; !found; l += kCamLiftStep) {
+        const float p = std::min(pitch_ + l, std::max(kCamLiftMax, pitch_));
+        const glm::vec3 dir = armDirection(hs, up, p);
+        const float clear = castArm(density, from, dir, glm::normalize(glm::cross(hs, up)), distance_);
+        // Measured to the head: an arm swung toward the shoulder side ends nearer to it than its length.
+        if (glm::length(from + dir * std::min(clear, minArm) - target_) >= minArm - 1e-4f && clear >= minArm)
+          found = true;
+        if (found || clear > best)
+          best = clear, neededLift = p - pitch_, neededSwing = swing;
+        if (p >= kCamLiftMax)
+          break;
+      }
+      if (found)
+        break;
+    }
+  }
+  if (snap || neededSwing != swing_ || neededLift >= lift_) {
+    lift_ = neededLift; // swing up (or round) at once: never show the inside of a hill
+    swing_ = neededSwing;
+  } else {
+    lift_ += (neededLift - lift_) * (1.0f - std::exp(-kCamLiftReturnRate * dt));
   }
 
-  position_ = target_ + back * actualDistance_;
+  const glm::vec3 hs = rotateAbout(h, up, swing_);
+  const glm::vec3 hsSide = glm::normalize(glm::cross(hs, up));
+  glm::vec3 back = armDirection(hs, up, pitch_ + lift_);
+  float allowed = castArm(density, from, back, hsSide, distance_);
+  if (found && allowed < minArm) {
+    // Easing down passed through a blocked pitch (terrain above the arm): hold the lowest clear one.
+    lift_ = neededLift;
+    back = armDirection(hs, up, pitch_ + lift_);
+    allowed = castArm(density, from, back, hsSide, distance_);
+  }
+  occluded_ = allowed < distance_ - 1e-4f;
+  if (snap || allowed < actualDistance_) {
+    actualDistance_ = allowed; // snap in
+  } else {
+    actualDistance_ += (allowed - actualDistance_) * (1.0f - std::exp(-kCamReturnRate * dt));
+    actualDistance_ = std::max(actualDistance_, std::min(allowed, minArm)); // the ease never starts inside
+  }
+
+  position_ = from + back * actualDistance_;
   forward_ = -back;
   right_ = glm::normalize(glm::cross(forward_, up));
   up_ = glm::cross(right_, forward_);
+}
+
+float OrbitCamera::astronautFade() const {
+  return astronautFadeForDistance(headDistance());
 }
 
 glm::mat4 OrbitCamera::view() const {

@@ -1,6 +1,9 @@
 // OrbitCamera: third-person orbit in the astronaut's local tangent frame (spec §4). Its forward
-// reference is a tangent vector parallel-transported with the player; terrain between the head and
-// the camera pulls the camera in (beyond the spec), and it eases back out once the view clears.
+// reference is a tangent vector parallel-transported with the player. Beyond the spec (issue 16): the
+// view looks past the right shoulder, the arm is sphere-cast against the terrain (snaps in, eases
+// out), it never comes closer than kCamHelmetMinDistance to the head (a blocked arm swings up over
+// the head, or round it, instead), and the pivot's height is smoothed so rough ground does not shake the
+// view.
 #pragma once
 
 #include "planet/planet_density.h"
@@ -12,16 +15,24 @@ namespace terranaut::game {
 inline constexpr float kCamMinDistance = 2.5f;
 inline constexpr float kCamMaxDistance = 14.0f;
 inline constexpr float kCamDefaultDistance = 7.0f;
-inline constexpr float kCamPitchMin = -0.35f;   // rad below the horizontal (camera under the head)
-inline constexpr float kCamPitchMax = 1.2f;     // rad above the horizontal (looking down)
-inline constexpr float kCamDefaultPitch = 0.5f; // on a radius-20 sphere the crosshair meets the ground ~3 units ahead
-inline constexpr float kMouseSensitivity = 0.0025f; // rad per pixel
-inline constexpr float kWheelStep = 0.8f;           // units per wheel notch
-inline constexpr float kLookHeight = 1.5f;          // the camera looks at pos + up * kLookHeight
-inline constexpr float kCamCollisionMargin = 0.3f;  // stop this far in front of the terrain hit
-inline constexpr float kCamMinPulledDistance = 0.3f;
-inline constexpr float kCamReturnRate = 4.0f;       // 1/s, exponential ease back out
-inline constexpr float kCamFovY = 1.04719755f;      // 60 degrees
+inline constexpr float kCamPitchMin = -0.35f; // rad below the horizontal (camera under the head)
+inline constexpr float kCamPitchMax = 1.2f;   // rad above the horizontal (looking down)
+inline constexpr float kCamDefaultPitch =
+    0.5f; // on a radius-20 sphere the crosshair meets the ground ~3 units ahead
+inline constexpr float kMouseSensitivity = 0.0025f;  // rad per pixel
+inline constexpr float kWheelStep = 0.8f;            // units per wheel notch
+inline constexpr float kLookHeight = 1.5f;           // the camera looks at pos + up * kLookHeight
+inline constexpr float kCamCollisionMargin = 0.3f;   // stop this far in front of the terrain hit
+inline constexpr float kCamProbeRadius = 0.25f;      // the arm is cast as a sphere of this radius
+inline constexpr float kCamHelmetMinDistance = 1.5f; // never closer to the head than this
+inline constexpr float kCamShoulder = 0.6f;          // the view looks past the right shoulder
+inline constexpr float kCamLiftStep = 0.1f;          // rad: a blocked arm swings up in these steps...
+inline constexpr float kCamLiftMax = 1.5f;           // ...up to this pitch (almost over the head)
+inline constexpr float kCamLiftReturnRate = 2.5f;    // 1/s, the swing eases back down once clear
+inline constexpr float kCamPivotRate = 12.0f;        // 1/s, the pivot height follows the foot
+inline constexpr float kCamPivotLag = 0.6f;          // units: the smoothed height never lags more
+inline constexpr float kCamReturnRate = 4.0f;        // 1/s, exponential ease back out
+inline constexpr float kCamFovY = 1.04719755f;       // 60 degrees
 inline constexpr float kCamNear = 0.1f;
 inline constexpr float kCamFar = 500.0f;
 
@@ -47,22 +58,34 @@ public:
   glm::vec3 forward() const { return forward_; }
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
-  glm::vec3 target() const { return target_; }
+  glm::vec3 target() const { return target_; } // the pivot: foot + up * kLookHeight (height smoothed)
   float yaw() const { return yaw_; }
   float pitch() const { return pitch_; }
   float distance() const { return distance_; }             // the zoom the player asked for
-  float actualDistance() const { return actualDistance_; } // after the terrain pull-in
+  float actualDistance() const { return actualDistance_; } // arm length after the terrain pull-in
+  float headDistance() const { return glm::length(position_ - target_); } // includes the shoulder offset
+  float lift() const { return lift_; }   // extra pitch a blocked arm swung up by
+  float swing() const { return swing_; } // yaw it swung round the head by
   bool occluded() const { return occluded_; }
+  float astronautFade() const; // 0 drawn .. 1 invisible, from headDistance() (framing.h)
 
-  glm::mat4 view() const; // built from the (right, up, forward) basis, no world-up lookAt
+  glm::mat4 view() const;                   // built from the (right, up, forward) basis, no world-up lookAt
   glm::mat4 projection(float aspect) const; // 60 deg, [0.1, 500], depth [0, 1]
 
 private:
+  // Clear length of the arm from `from` along `dir` (up to maxLen), cast as a kCamProbeRadius sphere.
+  float castArm(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 dir, glm::vec3 side,
+                float maxLen) const;
+  glm::vec3 armDirection(glm::vec3 h, glm::vec3 up, float pitch) const;
+
   glm::vec3 reference_{0.0f, 1.0f, 0.0f}; // transported tangent; yaw is measured from it
   float yaw_ = 0.0f;
   float pitch_ = kCamDefaultPitch;
   float distance_ = kCamDefaultDistance;
   float actualDistance_ = kCamDefaultDistance;
+  float lift_ = 0.0f;
+  float swing_ = 0.0f;        // yaw the arm swung round the head by (a wall right behind it)
+  float pivotHeight_ = -1.0f; // smoothed |foot|; < 0 = snap on the next update
   bool occluded_ = false;
   glm::vec3 position_{0.0f};
   glm::vec3 forward_{0.0f, 0.0f, -1.0f};

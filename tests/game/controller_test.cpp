@@ -13,7 +13,7 @@ namespace {
 using namespace testutil;
 using planet::kPlanetRadius;
 
-Simulation sphereSim(PlanetDensity&& d, glm::vec3 start, glm::vec3 heading) {
+Simulation simOn(PlanetDensity&& d, glm::vec3 start, glm::vec3 heading) {
   SimOptions o;
   o.scriptDriven = true;
   Simulation sim(o, std::move(d));
@@ -25,12 +25,14 @@ Simulation sphereSim(PlanetDensity&& d, glm::vec3 start, glm::vec3 heading) {
 }
 
 TEST(PlanetController, GreatCircleWalkOverBothPolesIsSeamless) {
-  Simulation sim = sphereSim(sphereDensity(), {0, 0, 1}, {0, 1, 0});
-  const int steps = static_cast<int>(std::ceil(2.0 * 3.14159265 * kPlanetRadius / (kWalkSpeed * kFixedDt))) + 100;
+  Simulation sim = simOn(sphereDensity(), {0, 0, 1}, {0, 1, 0});
+  const int steps =
+      static_cast<int>(std::ceil(2.0 * 3.14159265 * kPlanetRadius / (kWalkSpeed * kFixedDt))) + 100;
   glm::vec3 prevUp = sim.controller().state().up;
   glm::vec3 prevHeading = sim.controller().state().heading;
   glm::vec3 prevCam = sim.camera().forward();
-  float maxY = -1.0f, minY = 1.0f, minUpDot = 1.0f, minHeadingDot = 1.0f, minCamDot = 1.0f, maxGroundErr = 0.0f;
+  float maxY = -1.0f, minY = 1.0f, minUpDot = 1.0f, minHeadingDot = 1.0f, minCamDot = 1.0f,
+        maxGroundErr = 0.0f;
   double travelled = 0.0;
   for (int i = 0; i < steps; ++i) {
     Frame f;
@@ -66,7 +68,7 @@ TEST(PlanetController, GreatCircleWalkOverBothPolesIsSeamless) {
 }
 
 TEST(PlanetController, RunIsFasterThanWalkAndGaitReportsIt) {
-  Simulation sim = sphereSim(sphereDensity(), {0, 0, 1}, {0, 1, 0});
+  Simulation sim = simOn(sphereDensity(), {0, 0, 1}, {0, 1, 0});
   Frame walk;
   walk.hold(GLFW_KEY_W);
   sim.step(walk.state);
@@ -75,7 +77,8 @@ TEST(PlanetController, RunIsFasterThanWalkAndGaitReportsIt) {
   Frame run;
   run.hold(GLFW_KEY_W).hold(GLFW_KEY_LEFT_SHIFT);
   float a0 = arcAngle(sim.controller().state().position);
-  for (int i = 0; i < 60; ++i) sim.step(run.state);
+  for (int i = 0; i < 60; ++i)
+    sim.step(run.state);
   float a1 = arcAngle(sim.controller().state().position);
   EXPECT_NEAR((a1 - a0) * kPlanetRadius, kRunSpeed, 0.1f);
   EXPECT_TRUE(sim.controller().gait().running);
@@ -100,7 +103,7 @@ PlanetDensity overhangDensity(float clearance) {
 
 TEST(PlanetController, OverhangWithClearanceIsWalkedUnder) {
   const float clearance = 2.8f;
-  Simulation sim = sphereSim(overhangDensity(clearance), {0, 0, 1}, {0, 1, 0});
+  Simulation sim = simOn(overhangDensity(clearance), {0, 0, 1}, {0, 1, 0});
   int stepsUnder = 0;
   Frame f;
   f.hold(GLFW_KEY_W);
@@ -109,37 +112,45 @@ TEST(PlanetController, OverhangWithClearanceIsWalkedUnder) {
     const ControllerState& s = sim.controller().state();
     float arc = arcAngle(s.position) * kPlanetRadius;
     ASSERT_TRUE(s.grounded) << "step " << i;
-    ASSERT_LT(std::fabs(glm::length(s.position) - kPlanetRadius), 0.05f) << "snapped onto the slab at step " << i;
-    if (arc > 5.0f - 1.8f && arc < 5.0f + 1.8f) ++stepsUnder;
+    ASSERT_LT(std::fabs(glm::length(s.position) - kPlanetRadius), 0.05f)
+        << "snapped onto the slab at step " << i;
+    if (arc > 5.0f - 1.8f && arc < 5.0f + 1.8f)
+      ++stepsUnder;
   }
-  EXPECT_GT(stepsUnder, 60); // really went under it
+  EXPECT_GT(stepsUnder, 60);                                                     // really went under it
   EXPECT_GT(arcAngle(sim.controller().state().position) * kPlanetRadius, 10.0f); // and out the far side
 }
 
 TEST(PlanetController, TooLowOverhangBlocks) {
-  Simulation sim = sphereSim(overhangDensity(1.0f), {0, 0, 1}, {0, 1, 0});
+  // The slab's bottom is 1 unit up: the body never goes under it. Met head-on, the collide-and-slide
+  // walks round it (ground_motion.h), so the astronaut passes beside the slab, never beneath.
+  Simulation sim = simOn(overhangDensity(1.0f), {0, 0, 1}, {0, 1, 0});
+  Box slab = overhangSlab(1.0f);
   Frame f;
   f.hold(GLFW_KEY_W);
-  float arcAtCheck = 0.0f;
+  bool blocked = false;
+  float maxArc = 0.0f;
   for (int i = 0; i < 6 * 60; ++i) {
     sim.step(f.state);
-    if (i == 5 * 60) arcAtCheck = arcAngle(sim.controller().state().position) * kPlanetRadius;
+    const ControllerState& s = sim.controller().state();
+    blocked = blocked || sim.controller().blockedLastStep();
+    maxArc = std::max(maxArc, arcAngle(s.position) * kPlanetRadius);
+    // The head stays out of the slab (beyond the trilinear blur of one cell).
+    ASSERT_GT(slab.sdf(s.position + s.up * kHeadHeight), -0.25f) << "step " << i;
+    // Never under it: within the slab's footprint the foot must be outside its sides.
+    const float arc = arcAngle(s.position) * kPlanetRadius;
+    if (arc > 3.2f && arc < 6.8f) {
+      // (the slab side is blurred over one density cell, and the body brushes it)
+      ASSERT_GT(std::fabs(s.position.x), 2.4f) << "under the slab at step " << i;
+    }
+    ASSERT_LT(std::fabs(glm::length(s.position) - kPlanetRadius), 0.05f);
   }
-  const ControllerState& s = sim.controller().state();
-  float arc = arcAngle(s.position) * kPlanetRadius;
-  EXPECT_GT(arc, 2.5f); // it did walk up to the slab
-  EXPECT_LT(arc, 4.0f); // but not under it
-  // Stopped at the slab's face: the head is not inside it (beyond the trilinear blur of one cell).
-  Box slab = overhangSlab(1.0f);
-  EXPECT_GT(slab.sdf(s.position + s.up * kHeadHeight), -0.25f);
-  EXPECT_LT(slab.sdf(s.position + s.up * kHeadHeight), 0.5f);
-  EXPECT_NEAR(arc, arcAtCheck, 1e-4f); // position stopped advancing while W stays held
-  EXPECT_TRUE(sim.controller().blockedLastStep());
-  EXPECT_LT(std::fabs(glm::length(s.position) - kPlanetRadius), 0.05f);
+  EXPECT_TRUE(blocked);
+  EXPECT_GT(maxArc, 2.5f); // it did walk up to the slab
 }
 
 TEST(PlanetController, JumpReturnsToTheGround) {
-  Simulation sim = sphereSim(sphereDensity(), {0.3f, -0.2f, 1.0f}, {0, 1, 0});
+  Simulation sim = simOn(sphereDensity(), {0.3f, -0.2f, 1.0f}, {0, 1, 0});
   const float r0 = glm::length(sim.controller().state().position);
   Frame jump;
   jump.press(GLFW_KEY_SPACE);
@@ -151,7 +162,8 @@ TEST(PlanetController, JumpReturnsToTheGround) {
   for (int i = 0; i < 120 && landedAt < 0; ++i) {
     sim.step(Frame{}.state);
     apex = std::max(apex, glm::length(sim.controller().state().position) - r0);
-    if (sim.controller().state().grounded) landedAt = i;
+    if (sim.controller().state().grounded)
+      landedAt = i;
   }
   ASSERT_GE(landedAt, 0) << "never landed";
   // Ballistic flight 2 v / g = 0.7 s = 42 steps, apex v^2 / 2g = 1.225.
@@ -162,39 +174,48 @@ TEST(PlanetController, JumpReturnsToTheGround) {
   EXPECT_FALSE(sim.controller().gait().jumping);
 }
 
-TEST(PlanetController, SpawnPicksTallestSunwardDryLand) {
+TEST(PlanetController, SpawnPicksTallestSunwardDryLandUnderTheAltitudeCap) {
   const glm::vec3 ref = kSpawnSunReference;
   const glm::vec3 axis = glm::normalize(glm::cross(ref, glm::vec3(0, 1, 0)));
   const glm::vec3 hillDir = glm::normalize(rotateAbout(ref, axis, 0.3f));
   const glm::vec3 islandDir = glm::normalize(rotateAbout(ref, axis, -0.5f));
+  const glm::vec3 peakDir = glm::normalize(rotateAbout(ref, axis, 0.9f));
   const glm::vec3 darkDir = -ref;
   Box island = radialBox(islandDir, axis, 27.0f, 29.0f, 4.0f, 4.0f);
   PlanetDensity d(64);
   fillField(d, [&](glm::vec3 p) {
     float f = sphereSdf(p);
-    f = std::min(f, glm::length(p - hillDir * kPlanetRadius) - 4.0f); // sunward hill, top at 24
-    f = std::min(f, glm::length(p - darkDir * kPlanetRadius) - 6.0f); // taller hill on the dark side
+    f = std::min(f,
+                 glm::length(p - hillDir * (kPlanetRadius - 10.0f)) - 12.0f); // sunward hill, broad top at 22
+    f = std::min(f, glm::length(p - peakDir * kPlanetRadius) - 6.0f);         // sunward peak above the cap
+    f = std::min(f, glm::length(p - darkDir * kPlanetRadius) - 6.0f);         // taller hill on the dark side
     return std::min(f, island.sdf(p));
   });
   // The decoys are really seen by the scan, so rejecting them is what this test checks.
-  bool sawIsland = false, sawDarkHill = false;
+  bool sawIsland = false, sawDarkHill = false, sawPeak = false;
   for (int i = 0; i < kSpawnDirections; ++i) {
     glm::vec3 dir = fibonacciDirection(i, kSpawnDirections);
     auto hit = d.raycast(dir * 60.0f, -dir, 60.0f);
-    if (!hit) continue;
+    if (!hit)
+      continue;
     float r = glm::length(hit->position);
-    if (r > 26.5f && glm::dot(dir, islandDir) > 0.9f) sawIsland = true;
-    if (r > 24.5f && glm::dot(dir, darkDir) > 0.9f) sawDarkHill = true;
+    if (r > 26.5f && glm::dot(dir, islandDir) > 0.9f)
+      sawIsland = true;
+    if (r > 24.5f && glm::dot(dir, darkDir) > 0.9f)
+      sawDarkHill = true;
+    if (r > 24.5f && glm::dot(dir, peakDir) > 0.9f && glm::dot(dir, ref) > 0.0f)
+      sawPeak = true;
   }
   ASSERT_TRUE(sawIsland);
   ASSERT_TRUE(sawDarkHill);
+  ASSERT_TRUE(sawPeak);
 
   SpawnPoint sp = findSpawn(d);
   ASSERT_TRUE(sp.found);
   EXPECT_GT(glm::dot(sp.up, ref), 0.0f);
-  EXPECT_GT(glm::dot(sp.up, hillDir), std::cos(0.2f)); // on the sunward hill
+  EXPECT_GT(glm::dot(sp.up, hillDir), std::cos(0.2f)); // on the sunward hill, not the peak
   EXPECT_GT(glm::length(sp.position), kPlanetRadius + 1.0f);
-  EXPECT_LT(glm::length(sp.position), 25.0f); // not on the island
+  EXPECT_LE(glm::length(sp.position), kPlanetRadius + kSpawnMaxAltitude);
   EXPECT_FALSE(d.raycast(sp.position + sp.up * 0.25f, sp.up, 60.0f).has_value()) << "sky not open";
 }
 
