@@ -7,18 +7,27 @@
 #include "app/glfw_input.h"
 #include "app/splash_screen.h"
 #include "app/image_io.h"
+#include "app/progress_line.h"
+#include "app/startup_profile.h"
 #include "app/options.h"
+#include "app/output_check.h"
 #include "app/scene_factory.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
 #include "gl/objects.h"
+#include "gl/program.h"
+#include "gl/program_cache.h"
 #include "gl/readback.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
+#include "io/atomic_write.h"
 
 #include <GLFW/glfw3.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <new>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -39,23 +48,12 @@ platform::Backend toPlatform(Backend b) {
   return platform::Backend::Auto;
 }
 
-bool parentWritable(const std::string& path, std::string& why) {
-  if (path.empty()) return true;
-  auto parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(parent, ec)) {
-    why = "output directory does not exist: " + parent.string();
-    return false;
-  }
-  return true;
-}
-
 struct RunContext {
   const Options& opt;
   platform::GlContext& ctx;
   gl::GlCaps caps;
   std::string backend;
+  StartupProfile& startup;
 };
 
 void baseState(const RunContext& rc, long frames, nlohmann::json& j) {
@@ -73,13 +71,14 @@ void appendTrace(std::string& trace, long frame, const Scene& scene) {
   nlohmann::json j;
   j["frame"] = frame;
   scene.traceFrame(j);
-  trace += j.dump() + "\n";
+  trace += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"; // paths need not be UTF-8
 }
 
 // Screenshot, trace and state dump, written only after the last frame (atomically: no partial files).
 int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 size, const std::string& trace) {
   glFinish();
   std::string err;
+  io::OutputBatch batch; // every file below is staged, and renamed into place only if all succeed
   if (!rc.opt.screenshot.empty()) {
     auto pixels = gl::readTextureRgba8TopFirst(scene.outputTexture(), size.x, size.y);
     if (!writePng(rc.opt.screenshot, size.x, size.y, pixels, &err)) {
@@ -95,15 +94,19 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
     std::fprintf(stderr, "terranaut: %s\n", err.c_str());
     return kExitAsset;
   }
-  if (rc.opt.bench) std::cout << scene.benchReport(frames) << std::flush;
+  if (rc.opt.bench) std::cout << rc.startup.json().dump() << "\n" << scene.benchReport(frames) << std::flush;
   if (!rc.opt.dumpState.empty()) {
     nlohmann::json j;
     baseState(rc, frames, j);
     scene.dumpState(j);
-    if (!writeFileAtomic(rc.opt.dumpState, j.dump(2) + "\n", &err)) {
+    if (!writeFileAtomic(rc.opt.dumpState, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", &err)) {
       std::fprintf(stderr, "terranaut: %s\n", err.c_str());
       return kExitAsset;
     }
+  }
+  if (!batch.commit(&err)) {
+    std::fprintf(stderr, "terranaut: %s\n", err.c_str());
+    return kExitAsset;
   }
   if (gl::debugErrorCount() > 0)
     std::fprintf(stderr, "terranaut: %d GL debug error(s), last: %s\n", gl::debugErrorCount(), gl::lastDebugError().c_str());
@@ -116,13 +119,17 @@ int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   input.cursorCaptured = true; // scripted mouse deltas always steer the camera
   std::string trace;
   const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress(frames, frames > 1 && ProgressLine::stderrIsTerminal());
+  rc.startup.mark("first frame");
   for (long f = 0; f < frames; ++f) {
     if (script) script->apply(static_cast<std::uint64_t>(f), input);
     scene.step(input, FixedTimestep::kDt);
     input.endFrame();
     scene.render(size);
     scene.drawHud(0.0);
+    if (f == 0) rc.startup.finish();
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(f), scene);
+    progress.update(f + 1);
   }
   glFinish();
   // Wall time is reported (smoke tables), never fed to the simulation.
@@ -135,6 +142,9 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   GLFWwindow* win = rc.ctx.window();
   platform::InputState input;
   GlfwInput glfwInput(win, input);
+  // A replayed script steers the camera and sculpts from its first event, as in headless runs,
+  // instead of its first click only capturing the cursor.
+  if (script) glfwInput.capture();
   gl::Framebuffer readFbo("present.read");
   FixedTimestep clock;
   double last = glfwGetTime();
@@ -144,6 +154,7 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   const auto start = std::chrono::steady_clock::now();
   long rendered = 0;
   double lastMs = 0.0;
+  rc.startup.mark("first frame");
   while (!rc.ctx.shouldClose()) {
     glfwPollEvents();
     glm::ivec2 resized;
@@ -168,6 +179,7 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     glBlitNamedFramebuffer(readFbo.id(), 0, 0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     lastMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     rc.ctx.swapBuffers();
+    if (rendered == 0) rc.startup.finish();
     ++rendered;
     if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(frame), scene);
     if (rc.opt.frames && frame >= *rc.opt.frames) break;
@@ -180,7 +192,9 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
 
 } // namespace
 
-int runApp(int argc, const char* const* argv) {
+static int runAppUnchecked(int argc, const char* const* argv) {
+  StartupProfile startup;
+  startup.mark("options and script");
   OptionsResult parsed = parseOptions(argc, argv);
   if (!parsed.ok()) {
     std::fprintf(stderr, "terranaut: %s (see --help)\n", parsed.error.c_str());
@@ -191,12 +205,9 @@ int runApp(int argc, const char* const* argv) {
     std::cout << helpText();
     return kExitOk;
   }
-  std::string why;
-  for (const auto* out : {&opt.screenshot, &opt.dumpState, &opt.trace, &opt.exportMesh, &opt.exportDensity, &opt.dumpGraph}) {
-    if (!parentWritable(*out, why)) {
-      std::fprintf(stderr, "terranaut: %s\n", why.c_str());
-      return kExitUsage;
-    }
+  if (const std::string why = checkOutputPaths(outputPaths(opt), inputPaths(opt)); !why.empty()) {
+    std::fprintf(stderr, "terranaut: %s\n", why.c_str());
+    return kExitUsage;
   }
   std::optional<platform::ScriptPlayer> script;
   const std::string scriptPath =
@@ -223,12 +234,13 @@ int runApp(int argc, const char* const* argv) {
   req.size = opt.size ? glm::ivec2(opt.size->width, opt.size->height) : glm::ivec2(1280, 720);
   req.debug = !opt.noDebug;
   platform::ContextError cerr;
+  startup.mark("GL context");
   auto ctx = platform::createContext(req, cerr);
   if (!ctx) {
     std::fprintf(stderr, "terranaut: no usable GL context\n");
     return cerr.exitCode ? cerr.exitCode : kExitGl;
   }
-  RunContext rc{opt, *ctx, gl::queryCaps(), platform::backendName(ctx->backend())};
+  RunContext rc{opt, *ctx, gl::queryCaps(), platform::backendName(ctx->backend()), startup};
   if (opt.glInfo) {
     std::cout << gl::capsToJson(rc.caps, rc.backend) << "\n";
     return kExitOk;
@@ -240,16 +252,34 @@ int runApp(int argc, const char* const* argv) {
   const bool windowed = ctx->hasWindow() && !opt.headless;
   glm::ivec2 size = windowed ? ctx->framebufferSize() : req.size;
   if (opt.bench && !opt.size) size = {640, 360};
+  startup.setExact(opt.bench);
+  // Program binaries from the last start (gl/program_cache.h); the directory is made on first store.
+  gl::ProgramCache programCache(gl::ProgramCache::defaultDirectory());
+  gl::ScopedActiveProgramCache activeCache(programCache);
   std::unique_ptr<Scene> scene;
   try {
     SceneContext sc{opt, *shaders, rc.caps, rc.backend, size, windowed};
     std::unique_ptr<SplashScreen> splash;
-    if (windowed) {
-      splash = std::make_unique<SplashScreen>(*ctx, size);
-      sc.progress = [&splash](float p, const char* label) { splash->show(p, label); };
-      sc.progress(0.05f, "Generating the planet");
-    }
+    if (windowed) splash = std::make_unique<SplashScreen>(*ctx, size);
+    sc.progress = [&splash, &startup](float p, const char* label) {
+      startup.mark(label);
+      if (splash) splash->show(p, label);
+    };
+    sc.progress(0.05f, "Generating the planet");
+    gl::ProgramBatch batch; // statuses checked together: the driver may compile them in parallel
     scene = makeScene(sc);
+    startup.mark("shader status checks");
+    batch.finish();
+    startup.setCacheInfo({{"directory", programCache.directory().string()},
+                          {"enabled", programCache.enabled()},
+                          {"hits", programCache.stats().hits},
+                          {"misses", programCache.stats().misses},
+                          {"rejected", programCache.stats().rejected},
+                          {"stored", programCache.stats().stored},
+                          {"parallel_compile", batch.parallel()}});
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "terranaut: out of memory creating the scene at %dx%d\n", size.x, size.y);
+    return kExitGl;
   } catch (const gl::ShaderError& e) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;
@@ -260,9 +290,30 @@ int runApp(int argc, const char* const* argv) {
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench) {
     std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
-  int rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+  int rcode = kExitOk;
+  try {
+    rcode = windowed ? runWindowed(rc, *scene, script) : runHeadless(rc, *scene, script, size);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "terranaut: out of memory running at %dx%d\n", size.x, size.y);
+    rcode = kExitGl;
+  }
   scene.reset();
   return rcode;
+}
+
+// stdout carries --gl-info, --help and --bench: a write error there (--gl-info > /dev/full) must not
+// exit 0, so the stream is flushed and checked before the exit code is final.
+int runApp(int argc, const char* const* argv) {
+  int code = runAppUnchecked(argc, argv);
+  errno = 0;
+  std::cout.flush(); // the first failing write sets errno (ENOSPC for /dev/full)
+  const int coutErrno = errno;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    if (coutErrno) errno = coutErrno;
+    std::fprintf(stderr, "terranaut: cannot write to standard output: %s\n", errno ? std::strerror(errno) : "write error");
+    if (code == kExitOk) code = kExitAsset;
+  }
+  return code;
 }
 
 } // namespace terranaut::app

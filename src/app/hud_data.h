@@ -29,7 +29,11 @@ struct HudData {
   double latitudeDeg = 0.0;
   double longitudeDeg = 0.0;
   std::uint64_t triangleCount = 0;
+  int grid = 0;               // density samples per axis; 0 = line omitted
+  std::string warning;        // e.g. the terrain pool could not grow; empty = omitted
   std::string renderer;       // backend / GL_RENDERER line
+  std::string quality;        // preset name ("low"); empty: not shown
+  std::vector<std::string> qualityLines; // what the preset does per pass (help overlay)
   bool showHelp = false;      // F1 toggles it (the app owns the flag)
   std::vector<HudPassTiming> passTimings; // empty: the section is omitted
   bool passTimingsOpen = false; // initial state of the collapsible section; the user may toggle it

@@ -31,7 +31,7 @@ TEST(Options, Defaults) {
   EXPECT_FALSE(o.frames);
   EXPECT_EQ(o.seed, kDefaultSeed);
   EXPECT_FALSE(o.seedGiven);
-  EXPECT_EQ(o.grid, 64);
+  EXPECT_EQ(o.grid, 0) << "0: the grid follows the machine (planet::resolveGrid)";
   EXPECT_EQ(o.view, DebugView::Final);
   EXPECT_EQ(o.scene, SceneKind::Game);
   EXPECT_EQ(o.astronautFix, AstronautFix::None);
@@ -129,7 +129,11 @@ TEST(Options, ArgcArgvAndLastValueWins) {
 
 TEST(Options, SizeParsing) {
   EXPECT_EQ(*parseOk({"--size", "1x1"}).size, (Size{1, 1}));
-  EXPECT_EQ(*parseOk({"--size", "16384x16384"}).size, (Size{16384, 16384}));
+  EXPECT_EQ(*parseOk({"--size", "16384x2025"}).size, (Size{16384, 2025}));
+  EXPECT_EQ(*parseOk({"--size", "7680x4320"}).size, (Size{7680, 4320}));
+  // 16384x16384 used to end in GL_OUT_OF_MEMORY and an uncaught bad_alloc.
+  EXPECT_EQ(parseError({"--size", "16384x16384"}),
+            "--size: '16384x16384' is 268435456 pixels, more than the limit of 33177600 (7680x4320)");
   for (const char* bad : {"0x10", "10x0", "16385x10", "10x16385", "-5x10", "640", "640x", "x360", "640x360x2",
                           "640X360", "6a0x360", "640 x360", "", "99999999999x1"}) {
     std::string e = parseError({"--size", bad});
@@ -147,10 +151,10 @@ TEST(Options, GridRange) {
 }
 
 TEST(Options, Errors) {
-  EXPECT_EQ(parseError({"--frobnicate"}), "unknown flag '--frobnicate' (see --help)");
-  EXPECT_EQ(parseError({"--frobnicate=3"}), "unknown flag '--frobnicate' (see --help)");
-  EXPECT_EQ(parseError({"frames"}), "unexpected argument 'frames' (see --help)");
-  EXPECT_EQ(parseError({"-h"}), "unexpected argument '-h' (see --help)");
+  EXPECT_EQ(parseError({"--frobnicate"}), "unknown flag '--frobnicate'");
+  EXPECT_EQ(parseError({"--frobnicate=3"}), "unknown flag '--frobnicate'");
+  EXPECT_EQ(parseError({"frames"}), "unexpected argument 'frames'");
+  EXPECT_EQ(parseError({"-h"}), "unexpected argument '-h'");
   EXPECT_EQ(parseError({"--frames"}), "--frames: missing value N");
   EXPECT_EQ(parseError({"--headless", "--screenshot"}), "--screenshot: missing value FILE.png");
   EXPECT_EQ(parseError({"--frames", "abc"}), "--frames: expected an integer, got 'abc'");
@@ -178,7 +182,7 @@ TEST(Options, HelpListsEveryFlag) {
                          "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug"};
+                         "--scene", "--shader-dir", "--no-debug", "--quality"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
     // Every flag listed in help must also parse (switches alone, others with a value).
@@ -193,4 +197,13 @@ TEST(Options, HelpListsEveryFlag) {
   size_t wrapped = 0;
   for (size_t p = help.find("\n    "); p != std::string::npos; p = help.find("\n    ", p + 1)) ++wrapped;
   EXPECT_EQ(lines - wrapped, 2 + std::size(flags));
+}
+
+// Hostile argument text is escaped and cut in the one-line error (found by fuzz_options).
+TEST(Options, ErrorsQuoteHostileTextSafely) {
+  EXPECT_EQ(parseError({"--view-model", "m.glb", std::string("--c--dump-grap\x01", 15)}),
+            "unknown flag '--c--dump-grap\\x01'");
+  const std::string e = parseError({"--size", std::string(100000, '9')});
+  EXPECT_LT(e.size(), 200u) << e.substr(0, 200);
+  EXPECT_NE(e.find("... (100000 bytes)"), std::string::npos) << e;
 }
