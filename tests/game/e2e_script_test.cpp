@@ -95,10 +95,10 @@ TEST(GameE2E, KeysToggleExposureGrowBrushAndRegenerate) {
 }
 
 TEST(GameE2E, SouthernHemisphereSpawnIsLit) {
-  // Seed 4 spawns at about 41 degrees south, where the pinned sun points below world y = 0: without
-  // disableHorizonFade the terrain would render black.
+  // Seed 13 spawns at about 38 degrees south (findSpawn, src/game/planet_controller.cpp), where the pinned
+  // sun points below world y = 0: without disableHorizonFade the terrain would render black.
   const auto png = out("south.png");
-  json s = runGame("south", "--seed 4 --frames 3 --size 160x90 --nohud --screenshot " + png.string());
+  json s = runGame("south", "--seed 13 --frames 3 --size 160x90 --nohud --screenshot " + png.string());
   ASSERT_LT(s["astronaut"]["up"][1].get<float>(), -0.3f);
   ASSERT_LT(s["sun"]["toward_sun"][1].get<float>(), 0.0f);
   auto img = terranaut::app::readPng(png);

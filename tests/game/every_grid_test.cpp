@@ -38,7 +38,10 @@ TEST(EveryGrid, SpawnGroundingAndTheBrushInWorldUnits) {
     const BrushHit hit = brush.update(d, eye, glm::normalize(target - eye), true, false, 0.1f);
     ASSERT_TRUE(hit.valid && hit.edited) << "grid " << grid;
     EXPECT_EQ(hit.radius, kBrushDefaultRadius);
-    centreChange.push_back(d.sampleDensity(hit.position) - before.sampleDensity(hit.position));
+    // The centre change compares like with like only where the brush spans at least two cells; at grid
+    // 32 (2.06-unit cells, radius 3) the trilinear sample at the hit mixes corners up to 2 units away.
+    if (hit.radius >= 2.0f * d.cellSize())
+      centreChange.push_back(d.sampleDensity(hit.position) - before.sampleDensity(hit.position));
     // Past the radius (plus a cell of trilinear reach) nothing moved; inside, the field went down.
     for (const glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}) {
       const glm::vec3 far = hit.position + dir * (hit.radius + d.cellSize() * 1.01f);
@@ -47,8 +50,9 @@ TEST(EveryGrid, SpawnGroundingAndTheBrushInWorldUnits) {
       EXPECT_LT(d.sampleDensity(near), before.sampleDensity(near)) << "grid " << grid;
     }
   }
-  for (float c : centreChange)
-    EXPECT_NEAR(c, centreChange[1], 0.25f * std::abs(centreChange[1])) << "same stroke, any grid";
+  ASSERT_EQ(centreChange.size(), 3u); // grids 64, 128, 256
+  for (size_t i = 0; i < centreChange.size(); ++i)
+    EXPECT_NEAR(centreChange[i], centreChange[0], 0.25f * std::abs(centreChange[0])) << "same stroke, any grid: #" << i;
 }
 
 } // namespace

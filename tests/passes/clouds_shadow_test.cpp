@@ -97,9 +97,8 @@ TEST(CloudShadow, MapHoldsShadowAndClearSkyAndMovesWithTheWind) {
   EXPECT_NO_GL_ERRORS();
 }
 
-// Through the renderer's frame (the clouds feature, camera on the ground looking at terrain): the
-// shadow map darkens some of the sunlit ground and brightens none; without clouds the image is the
-// cloudless one.
+// Through the renderer's frame (the clouds feature): the same clouds with and without their shadow
+// map; the map darkens some of the sunlit ground and brightens nothing.
 TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
   REQUIRE_GL();
   RendererOptions o = testing::LightingScene::makeOptions();
@@ -107,10 +106,20 @@ TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
   o.features.clouds = true;
   o.clouds.coverage = 0.7f;
   testing::LightingScene s(testing::kSceneSize, o);
-  s.inputs.clouds = false;
+  PlanetClouds& clouds = *s.renderer.clouds();
+  CloudSettings cs = clouds.settings();
+  const int mapSize = cs.quality.shadowMapSize;
+  ASSERT_GT(mapSize, 0);
+  cs.quality.shadowMapSize = 0; // clouds, but no shadow map: the lighting gets the no-shadow fallback
+  clouds.setSettings(cs);
   const app::Image before = s.render();
-  s.inputs.clouds = true;
-  --s.inputs.frame; // same jitter
+  {
+    const auto order = s.renderer.lastExecutionOrder();
+    ASSERT_EQ(std::find(order.begin(), order.end(), "Clouds.shadowMap"), order.end());
+  }
+  cs.quality.shadowMapSize = mapSize;
+  clouds.setSettings(cs);
+  --s.inputs.frame; // same jitter and cloud time
   const app::Image after = s.render();
   const auto order = s.renderer.lastExecutionOrder();
   ASSERT_NE(std::find(order.begin(), order.end(), "Clouds.shadowMap"), order.end());
