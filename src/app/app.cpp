@@ -4,6 +4,7 @@
 
 #include "app/atomic_file.h"
 #include "app/fixed_timestep.h"
+#include "app/flag_rules.h"
 #include "app/glfw_input.h"
 #include "app/splash_screen.h"
 #include "app/image_io.h"
@@ -233,6 +234,10 @@ static int runAppUnchecked(int argc, const char* const* argv) {
     std::cout << helpText();
     return kExitOk;
   }
+  if (const std::string why = checkFlagCombinations(opt); !why.empty()) {
+    std::fprintf(stderr, "terranaut: %s (see --help)\n", why.c_str());
+    return kExitUsage;
+  }
   if (const std::string why = checkOutputPaths(outputPaths(opt), inputPaths(opt)); !why.empty()) {
     std::fprintf(stderr, "terranaut: %s\n", why.c_str());
     return kExitUsage;
@@ -316,6 +321,9 @@ static int runAppUnchecked(int argc, const char* const* argv) {
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "terranaut: out of memory creating the scene at %dx%d\n", size.x, size.y);
     return kExitGl;
+  } catch (const UsageError& e) { // a flag value the loaded file contradicts (--clip NAME it lacks)
+    std::fprintf(stderr, "terranaut: %s\n", e.what());
+    return kExitUsage;
   } catch (const gl::ShaderError& e) {
     std::fprintf(stderr, "terranaut: %s\n", e.what());
     return kExitAsset;

@@ -2,13 +2,15 @@
 // through passes::Renderer with the model's GPU-skinned drawer and a ground disc.
 #include "app/view_model_scene.h"
 
+#include "app/flag_rules.h"
+#include "io/message_text.h"
+
 #include "astronaut/cpu_skinning.h"
 #include "astronaut/gltf_model.h"
 #include "astronaut/gpu/astronaut_renderer.h"
 #include "astronaut/gpu/ground_disc.h"
 
 #include <cmath>
-#include <iostream>
 #include <stdexcept>
 
 namespace terranaut::app {
@@ -40,6 +42,21 @@ ModelFraming frameBounds(glm::vec3 boundsMin, glm::vec3 boundsMax, float fovY, f
   return f;
 }
 
+int resolveClip(const astronaut::Model& model, const std::string& clip, const std::string& file) {
+  if (clip.empty()) return model.clips.empty() ? -1 : 0;
+  const int found = model.findClip(clip);
+  if (found >= 0) return found;
+  // Playing clip 0 instead (as this did before) renders a picture of something the user did not ask for.
+  const std::string shownFile = "'" + io::printable(file) + "'";
+  if (model.clips.empty()) throw UsageError("--clip " + io::quoteToken(clip) + ": " + shownFile + " has no animation clips");
+  constexpr std::size_t kListed = 16; // names come from the file: the line stays bounded
+  std::string names;
+  for (std::size_t i = 0; i < model.clips.size() && i < kListed; ++i)
+    names += (i ? ", " : "") + io::quoteToken(model.clips[i].name);
+  if (model.clips.size() > kListed) names += ", ... (" + std::to_string(model.clips.size()) + " in all)";
+  throw UsageError("--clip " + io::quoteToken(clip) + ": no such clip in " + shownFile + "; it has " + names);
+}
+
 ViewModelScene::ViewModelScene(const SceneContext& ctx) : options_(ctx.options), size_(ctx.size) {
   astronaut::LoadOptions lo;
   lo.armatureFix = toArmatureFix(options_.astronautFix);
@@ -49,16 +66,7 @@ ViewModelScene::ViewModelScene(const SceneContext& ctx) : options_(ctx.options),
   auto m = astronaut::tryLoadModel(options_.viewModel, lo, &loadError);
   if (!m) throw std::runtime_error("--view-model: " + loadError);
   model_ = std::move(*m);
-  if (!model_.clips.empty()) {
-    clip_ = options_.clip.empty() ? 0 : model_.findClip(options_.clip);
-    if (clip_ < 0) {
-      std::cerr << "terranaut: --view-model: " << options_.viewModel << ": no clip named '" << options_.clip
-                << "'; playing '" << model_.clips[0].name << "'\n";
-      clip_ = 0;
-    }
-  } else if (!options_.clip.empty()) {
-    std::cerr << "terranaut: --view-model: " << options_.viewModel << ": has no animation clips; showing the rest pose\n";
-  }
+  clip_ = resolveClip(model_, options_.clip, options_.viewModel);
 
   // Frame the pose the first frame shows, so a file whose bind pose differs from its animated pose
   // (root matrices, armature fixes) is still centred.

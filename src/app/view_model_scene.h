@@ -29,6 +29,10 @@ struct ModelFraming {
 // bounding sphere fits the vertical field of view.
 ModelFraming frameBounds(glm::vec3 boundsMin, glm::vec3 boundsMax, float fovY, float aspect);
 
+// The clip index --clip NAME selects (empty NAME: clip 0, or -1 for the rest pose of a model without
+// clips). A NAME the model does not have throws UsageError (flag_rules.h) listing the clips it has.
+int resolveClip(const astronaut::Model& model, const std::string& clip, const std::string& file);
+
 class ViewModelScene final : public Scene {
 public:
   explicit ViewModelScene(const SceneContext& ctx);
