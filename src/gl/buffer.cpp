@@ -7,7 +7,7 @@ namespace terranaut::gl {
 
 Buffer::Buffer(const BufferDesc& desc) : size_(desc.size) {
   glCreateBuffers(1, &id_);
-  detail::countCreate();
+  detail::countCreate(ObjectKind::Buffer);
   glNamedBufferStorage(id_, static_cast<GLsizeiptr>(desc.size ? desc.size : 4), desc.data, desc.flags);
   labelObject(GL_BUFFER, id_, desc.label);
 }
@@ -15,7 +15,7 @@ Buffer::Buffer(const BufferDesc& desc) : size_(desc.size) {
 Buffer::~Buffer() {
   if (id_) {
     glDeleteBuffers(1, &id_);
-    detail::countDestroy();
+    detail::countDestroy(ObjectKind::Buffer);
   }
 }
 

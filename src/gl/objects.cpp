@@ -8,12 +8,12 @@ namespace terranaut::gl {
 template <class T> void UniqueName<T>::adopt(GLuint id) {
   reset();
   id_ = id;
-  detail::countCreate();
+  detail::countCreate(T::kind);
 }
 template <class T> void UniqueName<T>::reset() {
   if (id_) {
     T::destroy(id_);
-    detail::countDestroy();
+    detail::countDestroy(T::kind);
     id_ = 0;
   }
 }
@@ -90,7 +90,7 @@ VertexArray::VertexArray(std::string_view label) {
 Fence Fence::insert() {
   Fence f;
   f.sync_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-  detail::countCreate();
+  detail::countCreate(ObjectKind::Fence);
   return f;
 }
 bool Fence::signaled() const {
@@ -107,7 +107,7 @@ bool Fence::wait(std::uint64_t timeoutNs) const {
 void Fence::reset() {
   if (sync_) {
     glDeleteSync(sync_);
-    detail::countDestroy();
+    detail::countDestroy(ObjectKind::Fence);
     sync_ = nullptr;
   }
 }

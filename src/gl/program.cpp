@@ -65,6 +65,7 @@ void finishLink(PendingLink& link) {
     for (GLuint s : link.shaders) {
       glDetachShader(program, s);
       glDeleteShader(s);
+      detail::countDestroy(ObjectKind::Shader);
     }
     link.shaders.clear();
   };
@@ -118,7 +119,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
     link->key = ProgramCache::key(keyed);
 
   id_ = glCreateProgram();
-  detail::countCreate();
+  detail::countCreate(ObjectKind::Program);
   labelObject(GL_PROGRAM, id_, label);
   if (!link->key.empty()) {
     if (cache->load(link->key, id_)) {
@@ -134,6 +135,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
   }
   for (std::size_t i = 0; i < stages.size(); ++i) {
     GLuint s = glCreateShader(stages[i].type);
+    detail::countCreate(ObjectKind::Shader);
     link->shaders.push_back(s);
     const char* text = link->sources[i].text.c_str();
     glShaderSource(s, 1, &text, nullptr);
@@ -153,7 +155,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
     finishLink(*link);
   } catch (...) {
     glDeleteProgram(std::exchange(id_, 0));
-    detail::countDestroy();
+    detail::countDestroy(ObjectKind::Program);
     throw;
   }
   local_ = link->local;
@@ -178,11 +180,13 @@ Program::~Program() {
     glGetIntegerv(GL_CURRENT_PROGRAM, &current);
     if (static_cast<GLuint>(current) == id_) glUseProgram(0);
     glDeleteProgram(id_);
-    detail::countDestroy();
+    detail::countDestroy(ObjectKind::Program);
   }
   if (pending_)
-    for (GLuint s : pending_->shaders)
+    for (GLuint s : pending_->shaders) {
       glDeleteShader(s);
+      detail::countDestroy(ObjectKind::Shader);
+    }
 }
 
 Program& Program::operator=(Program&& o) noexcept {

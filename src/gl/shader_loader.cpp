@@ -1,22 +1,49 @@
-// Include resolution and error-log remapping for GLSL sources.
+// Include resolution (inside the shader root only) and error-log remapping for GLSL sources.
 #include "gl/shader_loader.h"
 
+#include "io/message_text.h"
+#include "io/safe_read.h"
+
 #include <algorithm>
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 namespace terranaut::gl {
 namespace {
 
-bool readFile(const std::filesystem::path& p, std::string& out) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  out = ss.str();
-  return true;
+// Shader files are small (the largest in glsl/ is a few KiB): a bigger one is a mistake, not a shader.
+constexpr std::uint64_t kMaxShaderBytes = 1u << 20;
+
+bool under(const std::filesystem::path& root, const std::filesystem::path& p) {
+  return std::mismatch(root.begin(), root.end(), p.begin(), p.end()).first == root.end();
 }
+
+} // namespace
+
+// The sandbox: an include names a file below the shader root, never a path that leaves it, spelled
+// (`../`, absolute) or through a link (checked on the real path, which is also the path read). A
+// non-regular file (FIFO, device) is refused without blocking (io/safe_read.h).
+std::string ShaderLoader::read(const std::string& relPath, std::string& out, bool& notFound) const {
+  namespace fs = std::filesystem;
+  notFound = false;
+  const fs::path rel(relPath);
+  if (rel.empty()) return "empty path";
+  if (rel.has_root_path()) return "absolute path outside the shader directory " + root_.string();
+  for (const fs::path& part : rel)
+    if (part == "..") return "'..' leaves the shader directory " + root_.string();
+  std::error_code ec;
+  const fs::path real = fs::canonical(root_ / rel, ec);
+  if (ec) {
+    notFound = true;
+    return "not found";
+  }
+  if (!under(realRoot_, real)) return "links to " + real.string() + ", outside the shader directory " + root_.string();
+  const io::ReadOutcome r = io::readRegularFile(real, kMaxShaderBytes, out);
+  if (r.error == io::ReadError::NotFound) notFound = true;
+  return r.ok() ? std::string() : r.problem;
+}
+
+namespace {
 
 // Parses `#include "path"` (leading whitespace allowed); returns false for other lines.
 bool parseInclude(const std::string& line, std::string& path) {
@@ -38,11 +65,15 @@ ShaderLoader::ShaderLoader(std::filesystem::path root) : root_(std::move(root)) 
   std::error_code ec;
   if (!std::filesystem::is_directory(root_, ec))
     throw ShaderError("shader directory not readable: " + root_.string());
+  realRoot_ = std::filesystem::canonical(root_, ec);
+  if (ec) throw ShaderError("shader directory not readable: " + root_.string() + ": " + ec.message());
 }
 
 ShaderSource ShaderLoader::load(const std::string& relPath, const std::vector<std::string>& defines) const {
   std::string text;
-  if (!readFile(root_ / relPath, text)) throw ShaderError(relPath + ": shader file not found in " + root_.string());
+  bool notFound = false;
+  if (std::string why = read(relPath, text, notFound); !why.empty())
+    throw ShaderError(relPath + (notFound ? ": shader file not found in " + root_.string() : ": " + why));
   ShaderSource out;
   out.files.push_back(relPath);
   std::istringstream in(text);
@@ -77,8 +108,10 @@ void ShaderLoader::append(const std::string& relPath, const std::string& include
                           ShaderSource& out, std::vector<std::string>& stack) const {
   if (indexOf(out.files, relPath) >= 0) return; // included once per compiled shader
   std::string text;
-  if (!readFile(root_ / relPath, text))
-    throw ShaderError(includedFrom + ":" + std::to_string(includeLine) + ": include not found: \"" + relPath + "\"");
+  bool notFound = false;
+  if (std::string why = read(relPath, text, notFound); !why.empty())
+    throw ShaderError(includedFrom + ":" + std::to_string(includeLine) + ": include " +
+                      (notFound ? "not found: \"" + relPath + "\"" : "\"" + io::printable(relPath) + "\" refused: " + why));
   const int idx = static_cast<int>(out.files.size());
   out.files.push_back(relPath);
   stack.push_back(relPath);

@@ -14,7 +14,7 @@ int fullMipCount(int w, int h) {
 
 Texture::Texture(const TextureDesc& desc, std::string_view label) : desc_(desc) {
   glCreateTextures(desc.target, 1, &id_);
-  detail::countCreate();
+  detail::countCreate(ObjectKind::Texture);
   switch (desc.target) {
   case GL_TEXTURE_2D:
   case GL_TEXTURE_CUBE_MAP:
@@ -36,7 +36,7 @@ Texture::Texture(const TextureDesc& desc, std::string_view label) : desc_(desc) 
 Texture::~Texture() {
   if (id_) {
     glDeleteTextures(1, &id_);
-    detail::countDestroy();
+    detail::countDestroy(ObjectKind::Texture);
   }
 }
 

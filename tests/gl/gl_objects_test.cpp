@@ -1,5 +1,8 @@
 // RAII owners: creation, labels, moves, and that every name is released (live counter returns).
 #include "common/gl_test_context.h"
+#include "common/test_paths.h"
+#include "gl/program.h"
+#include "gl/shader_loader.h"
 #include "gl/buffer.h"
 #include "gl/debug_output.h"
 #include "gl/object_label.h"
@@ -36,6 +39,42 @@ TEST(GlObjects, OwnersReleaseEveryName) {
     EXPECT_TRUE(fence.wait(1'000'000'000ull));
   }
   EXPECT_EQ(gl::liveObjectCount(), before);
+  EXPECT_NO_GL_ERRORS();
+}
+
+// The per-kind counters (issue 17 soak): each owner counts under its own kind, and a compiled
+// program's shader objects are gone once it is linked.
+TEST(GlObjects, CountersArePerKind) {
+  REQUIRE_GL();
+  using K = gl::ObjectKind;
+  const auto before = gl::liveObjectCounts();
+  auto delta = [&before](K k) { return gl::liveObjectCount(k) - before[static_cast<std::size_t>(k)]; };
+  {
+    gl::Buffer b({.size = 16, .label = "k.buffer"});
+    gl::Buffer b2({.size = 16, .label = "k.buffer2"});
+    gl::Texture t({GL_TEXTURE_2D, GL_RGBA8, 4, 4}, "k.tex");
+    gl::Sampler s({}, "k.sampler");
+    gl::Framebuffer f("k.fbo");
+    gl::Query q(GL_TIME_ELAPSED, "k.query");
+    gl::VertexArray v("k.vao");
+    gl::Fence fence = gl::Fence::insert();
+    const gl::ShaderLoader loader(terranaut::testing::sourceDir() / "tests/data/shaders");
+    gl::Program p = gl::Program::compute(loader, "main.comp.glsl");
+    EXPECT_TRUE(p.id() != 0); // outside a ProgramBatch the link is checked in the constructor
+    EXPECT_EQ(delta(K::Buffer), 2);
+    EXPECT_EQ(delta(K::Texture), 1);
+    EXPECT_EQ(delta(K::Sampler), 1);
+    EXPECT_EQ(delta(K::Framebuffer), 1);
+    EXPECT_EQ(delta(K::Query), 1);
+    EXPECT_EQ(delta(K::VertexArray), 1);
+    EXPECT_EQ(delta(K::Fence), 1);
+    EXPECT_EQ(delta(K::Program), 1);
+    EXPECT_EQ(delta(K::Shader), 0); // deleted after the link
+    gl::Texture moved = std::move(t); // a move transfers, it does not count
+    EXPECT_EQ(delta(K::Texture), 1);
+  }
+  EXPECT_EQ(gl::liveObjectCounts(), before);
+  EXPECT_EQ(gl::objectKindName(gl::ObjectKind::VertexArray), "vertex_array");
   EXPECT_NO_GL_ERRORS();
 }
 
