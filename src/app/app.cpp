@@ -16,6 +16,7 @@
 #include "app/session_tools.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
+#include "gl/object_label.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/program_cache.h"
@@ -35,6 +36,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <unistd.h>
 
 namespace terranaut::app {
 namespace {
@@ -60,6 +62,15 @@ struct RunContext {
   StartupProfile& startup;
 };
 
+long residentKb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
 void baseState(const RunContext& rc, long frames, nlohmann::json& j) {
   j["frames"] = frames;
   j["backend"] = rc.backend;
@@ -67,6 +78,12 @@ void baseState(const RunContext& rc, long frames, nlohmann::json& j) {
   j["gl_version"] = rc.caps.version;
   j["context_version"] = std::to_string(rc.caps.major) + "." + std::to_string(rc.caps.minor);
   j["gl_debug_errors"] = gl::debugErrorCount();
+  // Soak figures (issue 17): live GL objects per kind in the RAII layer and resident memory.
+  nlohmann::json live = {{"total", gl::liveObjectCount()}};
+  for (std::size_t k = 0; k < gl::kObjectKinds; ++k)
+    live[std::string(gl::objectKindName(gl::ObjectKind(k)))] = gl::liveObjectCount(gl::ObjectKind(k));
+  j["gl_live_objects"] = live;
+  j["rss_kb"] = residentKb();
   j["wall_ms_per_frame"] = g_msPerFrame;
 }
 
