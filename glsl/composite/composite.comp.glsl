@@ -1,5 +1,6 @@
 #version 450 core
-// Composite: exposure x HDR -> ACES fitted -> sRGB -> RGBA8 output image.
+// Composite: exposure x HDR -> ACES fitted -> sRGB -> RGBA8 output image. The HDR may be at a lower
+// render scale than the output (RendererOptions::renderScale): then it is upsampled bilinearly.
 #include "lib/color.glsl"
 #include "composite/tonemap.glsl"
 #include "exposure/exposure_layout.glsl"
@@ -11,6 +12,8 @@ layout(binding = 0, rgba8) uniform writeonly image2D uOut;
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, imageSize(uOut)))) return;
-  vec3 hdr = texelFetch(uHdr, p, 0).rgb;
+  const ivec2 outSize = imageSize(uOut);
+  vec3 hdr = textureSize(uHdr, 0) == outSize ? texelFetch(uHdr, p, 0).rgb
+                                             : textureLod(uHdr, (vec2(p) + 0.5) / vec2(outSize), 0.0).rgb;
   imageStore(uOut, p, vec4(linearToSrgb(tonemapAcesFitted(hdr * state.exposure)), 1.0));
 }

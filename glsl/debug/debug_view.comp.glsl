@@ -27,8 +27,10 @@ const vec3 kCascadeColors[4] = vec3[4](vec3(1, 0.25, 0.25), vec3(0.25, 1, 0.25),
 const vec3 kNoCascade = vec3(1, 0, 1);
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(p, imageSize(uOut)))) return;
+  const ivec2 o = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(o, imageSize(uOut)))) return;
+  // The G-buffer may be at a lower render scale than the output (quality low): nearest texel.
+  const ivec2 p = ivec2((vec2(o) + 0.5) * vec2(textureSize(uDepth, 0)) / vec2(imageSize(uOut)));
   vec2 uv = (vec2(p) + 0.5) * uViewport.zw;
   float depth = texelFetch(uDepth, p, 0).r;
   bool geometry = depth > 0.0;
@@ -51,5 +53,5 @@ void main() {
     vec2 m = clamp(texelFetch(uMotion, p, 0).rg * 20.0 + 0.5, 0.0, 1.0); // UV units, x20 to be visible
     c = geometry ? srgbToLinear(vec3(m, 0.5)) : vec3(0.0);
   }
-  imageStore(uOut, p, vec4(linearToSrgb(c), 1.0));
+  imageStore(uOut, o, vec4(linearToSrgb(c), 1.0));
 }

@@ -72,6 +72,7 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.bloom = quality_.bloom;
   ro.atmosphereQuality = quality_.atmosphere;
   ro.skyQuality = quality_.sky;
+  ro.renderScale = ctx.options.renderScale.value_or(quality_.renderScale);
   ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
     if (ctx.progress) ctx.progress(p, label);

@@ -108,6 +108,15 @@ std::string parseTime(Options& o, std::string_view s) {
   return {};
 }
 
+std::string parseRenderScale(Options& o, std::string_view s) {
+  float v = 0.0f;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= 0.25f && v <= 1.0f))
+    return "expected a scale from 0.25 to 1, got " + io::quoteToken(s);
+  o.renderScale = v;
+  return {};
+}
+
 // clang-format off
 const std::array kFlags = {
   FlagSpec{"help", "", "print this help and exit",
@@ -179,6 +188,8 @@ const std::array kFlags = {
       if (v.empty()) return std::string("expected a directory");
       o.shaderDir = std::string(v);
       return std::string(); }},
+  FlagSpec{"render-scale", "S", "render at S x the output size (0.25..1) and upsample; default: the quality preset's",
+    [](Options& o, std::string_view v) { return parseRenderScale(o, v); }},
   FlagSpec{"quality", "low|medium|high", "render quality preset (default low on a software renderer such as llvmpipe, high on a GPU)",
     [](Options& o, std::string_view v) { QualityLevel q{}; auto e = parseEnum(v, q, kQualities); if (e.empty()) o.quality = q; return e; }},
   FlagSpec{"no-debug", "", "do not request a KHR_debug context",

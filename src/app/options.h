@@ -64,6 +64,7 @@ struct Options {
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
   bool noDebug = false; // --no-debug: no KHR_debug context
   std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
+  std::optional<float> renderScale;    // --render-scale S: overrides the preset's internal resolution
   std::string save;     // --save FILE: write the game there at the end of the run
   std::string load;     // --load FILE: start from this save
   std::string dataDir;  // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)

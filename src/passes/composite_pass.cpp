@@ -33,10 +33,12 @@ rg::TextureHandle CompositePass::addComposite(rg::RenderGraph& graph, const Fram
       [this](const Data& data, rg::PassResources& res) {
         composite_.use();
         glBindTextureUnit(0, res.texture(data.hdr));
+        glBindSampler(0, linearSampler_.id()); // the upsample when the render scale is below 1
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, res.buffer(data.exposure));
         glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         const auto& desc = res.desc(data.out);
         composite_.dispatchCovering(desc.width, desc.height);
+        glBindSampler(0, 0);
       });
   return d.out;
 }

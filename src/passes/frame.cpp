@@ -17,7 +17,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
     e.drawer->addGpuUpdate(g, e); // march, skinning
 
   f.shadow = shadow_.add(g, cascades_, f.geometry, options_.cascades.count);
-  f.gbuffer = gbuffer_.add(g, size_, f.geometry, viewUbo_.id());
+  f.gbuffer = gbuffer_.add(g, renderSize_, f.geometry, viewUbo_.id());
   f.ao = gtao_ ? gtao_->add(g, f.gbuffer, in)
                : AoData{g.importTexture("ao.white", whiteAo_.desc(), whiteAo_.id())};
   f.ibl = sky_ ? skyIbl(g, in) : lighting_.importIbl(g);
@@ -27,7 +27,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
-  rg::TextureHandle hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, size_.x, size_.y, 1, 1});
+  rg::TextureHandle hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
   if (atmosphere_)
     hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
   hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, {!atmosphere_, options_.skyColor});
@@ -74,7 +74,7 @@ rg::TextureHandle Renderer::addClouds(rg::RenderGraph& g, rg::TextureHandle hdr,
   rg::Blackboard& bb = g.blackboard();
   bb.add<GBufferData>(gbuffer);
   bb.add<HdrData>(HdrData{hdr});
-  clouds_->addToGraph(g, in, size_);
+  clouds_->addToGraph(g, in, renderSize_);
   return bb.get<HdrData>().hdr;
 }
 

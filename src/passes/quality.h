@@ -30,6 +30,9 @@ struct QualitySettings {
   CloudQuality clouds;
   AtmosphereQuality atmosphere;
   DynamicSkyQuality sky;
+  // Internal resolution / output (RendererOptions::renderScale): every pass runs on fewer pixels and
+  // the composite upsamples; the HUD stays at the output size.
+  float renderScale = 1.0f;
 };
 
 QualitySettings qualitySettings(Quality q);

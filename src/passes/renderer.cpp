@@ -15,6 +15,12 @@
 namespace terranaut::passes {
 
 namespace {
+glm::ivec2 scaledSize(glm::ivec2 size, float scale) {
+  if (!(scale > 0.0f && scale <= 1.0f))
+    throw std::invalid_argument("Renderer: renderScale must be in (0, 1]");
+  return glm::max(glm::ivec2(glm::round(glm::vec2(size) * scale)), glm::ivec2(1));
+}
+
 float halton(int index, int base) {
   float f = 1.0f, r = 0.0f;
   for (int i = index; i > 0; i /= base) {
@@ -37,7 +43,7 @@ bool hasPolygonOffsetClamp() {
 } // namespace
 
 Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOptions options)
-    : options_(options), size_(size), backend_(options.timing == rg::TimingMode::GpuQueries),
+    : options_(options), size_(size), renderSize_(scaledSize(size, options.renderScale)), backend_(options.timing == rg::TimingMode::GpuQueries),
       runtime_(backend_, rg::RuntimeOptions{options.timing}),
       viewUbo_(gl::BufferDesc{sizeof(ViewUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.viewUbo"}),
       shadowUbo_(gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
@@ -76,6 +82,7 @@ Renderer::~Renderer() = default;
 void Renderer::resize(glm::ivec2 size) {
   if (size == size_) return;
   size_ = size;
+  renderSize_ = scaledSize(size, options_.renderScale);
   output_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output");
 }
 
@@ -104,13 +111,13 @@ GeometryBufferHandles Renderer::importGeometry(rg::RenderGraph& graph) const {
 
 void Renderer::updateUniforms(const FrameInputs& in) {
   const CameraInputs& cam = in.camera;
-  const float aspect = static_cast<float>(size_.x) / static_cast<float>(std::max(1, size_.y));
+  const float aspect = static_cast<float>(size_.x) / static_cast<float>(std::max(1, size_.y)); // output's
   const glm::mat4 view = glm::lookAt(cam.position, cam.position + cam.forward, cam.up);
   const glm::mat4 proj = reverseZPerspective(cam.fovY, aspect, cam.nearPlane);
   glm::vec2 jitter(0.0f);
   if (options_.jitter && in.taa) {
     const int i = static_cast<int>(in.frame % 8) + 1; // Halton(2,3), 8-sample cycle
-    jitter = glm::vec2(halton(i, 2) - 0.5f, halton(i, 3) - 0.5f) * 2.0f / glm::vec2(size_);
+    jitter = glm::vec2(halton(i, 2) - 0.5f, halton(i, 3) - 0.5f) * 2.0f / glm::vec2(renderSize_);
   }
   glm::mat4 jittered = proj;
   jittered[2][0] += jitter.x; // shifts clip x by jitter * w, i.e. NDC by jitter
@@ -126,7 +133,8 @@ void Renderer::updateUniforms(const FrameInputs& in) {
   u.cameraPos = glm::vec4(cam.position, in.planetRadius);
   u.towardSun = glm::vec4(glm::normalize(in.towardSun), in.sunIntensity);
   u.sunColor = glm::vec4(in.sunColor, 0.0f);
-  u.viewport = glm::vec4(size_.x, size_.y, 1.0f / static_cast<float>(size_.x), 1.0f / static_cast<float>(size_.y));
+  const glm::vec2 rs(renderSize_);
+  u.viewport = glm::vec4(rs, 1.0f / rs);
   u.jitter = glm::vec4(jitter, glm::vec2(view_.jitter));
   u.timeFrame = glm::vec4(in.time, static_cast<float>(in.frame), cam.nearPlane, in.disableHorizonFade ? 1.0f : 0.0f);
   view_ = u;

@@ -50,6 +50,9 @@ struct RendererOptions {
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
   bool jitter = false; // TAA sub-pixel jitter in the projection (only with features.taa)
   int shadowPcfSide = 4; // PCF kernel side (quality presets: 2 on low)
+  // Internal resolution / output resolution: every pass runs at renderSize(), the composite upsamples
+  // to size() (bilinear) and the HUD draws at size(). Below 1 on llvmpipe's low preset (quality.cpp).
+  float renderScale = 1.0f;
   FrameFeatures features;
   // Per-feature settings, used when the feature is on.
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
@@ -76,7 +79,8 @@ public:
   Renderer& operator=(const Renderer&) = delete;
 
   void resize(glm::ivec2 size);
-  glm::ivec2 size() const { return size_; }
+  glm::ivec2 size() const { return size_; }             // the output (and HUD) size
+  glm::ivec2 renderSize() const { return renderSize_; } // the G-buffer / HDR size (renderScale)
   // Drawers must outlive the renderer or be removed first. Each draws in the G-buffer and shadow
   // passes and may add its own GPU update (march, skinning) at the start of the frame.
   void addGeometry(GeometryDrawer* drawer);
@@ -120,7 +124,7 @@ private:
                               const FrameInputs& in);
 
   RendererOptions options_;
-  glm::ivec2 size_;
+  glm::ivec2 size_, renderSize_;
   rg::GlBackend backend_;
   rg::GraphRuntime runtime_;
   gl::Buffer viewUbo_, shadowUbo_;

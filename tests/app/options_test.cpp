@@ -196,7 +196,7 @@ TEST(Options, HelpListsEveryFlag) {
                          "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
                          "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
                          "--scene", "--shader-dir", "--no-debug", "--quality", "--save", "--load", "--data-dir",
-                         "--autosave", "--record", "--screenshot-every",
+                         "--autosave", "--render-scale", "--record", "--screenshot-every",
                          "--timedemo", "--hud-profiler"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
@@ -239,4 +239,12 @@ TEST(Options, ErrorsQuoteHostileTextSafely) {
   const std::string e = parseError({"--size", std::string(100000, '9')});
   EXPECT_LT(e.size(), 200u) << e.substr(0, 200);
   EXPECT_NE(e.find("... (100000 bytes)"), std::string::npos) << e;
+}
+
+TEST(Options, RenderScale) {
+  EXPECT_FALSE(parseOk({}).renderScale);
+  EXPECT_FLOAT_EQ(parseOk({"--render-scale", "0.5"}).renderScale.value(), 0.5f);
+  EXPECT_FLOAT_EQ(parseOk({"--render-scale=1"}).renderScale.value(), 1.0f);
+  for (const char* bad : {"0", "0.2", "1.01", "-1", "nan", "half", ""})
+    EXPECT_NE(parseError({"--render-scale", bad}).find("render-scale"), std::string::npos) << bad;
 }
