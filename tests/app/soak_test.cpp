@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <malloc.h>
 #include <string>
 #include <unistd.h>
 
@@ -35,6 +36,17 @@ long residentKb() {
   long size = 0, resident = 0;
   statm >> size >> resident;
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Bytes malloc has handed out and not had back: tells a leak (grows) from RSS the allocator keeps.
+long heapInUseKb() {
+  return static_cast<long>(mallinfo2().uordblks / 1024);
+}
+
+// TERRANAUT_SOAK_SCRIPT=FILE replays another cycle (to find which action a growth comes from).
+std::filesystem::path soakScript() {
+  const char* env = std::getenv("TERRANAUT_SOAK_SCRIPT");
+  return env ? std::filesystem::path(env) : sourceDir() / "tests/data/scripts/soak_cycle.txt";
 }
 
 std::uint64_t soakFrames() {
@@ -56,13 +68,12 @@ std::string countsText(const std::array<int, gl::kObjectKinds>& c) {
 
 TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
   REQUIRE_GL();
-  const platform::InputScriptResult loaded =
-      platform::loadInputScript(sourceDir() / "tests/data/scripts/soak_cycle.txt");
+  const platform::InputScriptResult loaded = platform::loadInputScript(soakScript());
   ASSERT_TRUE(loaded.ok()) << loaded.error;
   ASSERT_LT(loaded.script.lastFrame(), kCycle);
   const std::uint64_t frames = soakFrames();
   const auto baseline = gl::liveObjectCounts();
-  long warmKb = 0, peakKb = 0, endKb = 0;
+  long warmKb = 0, peakKb = 0, endKb = 0, warmHeapKb = 0, endHeapKb = 0;
   std::array<int, gl::kObjectKinds> warmCounts{}, inScene{};
   std::uint64_t regenerations = 0;
   {
@@ -81,6 +92,7 @@ TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
         const std::uint64_t cycle = f / kCycle;
         if (cycle == kWarmupCycles) {
           warmKb = peakKb = kb;
+          warmHeapKb = heapInUseKb();
           warmCounts = gl::liveObjectCounts();
         } else if (cycle > kWarmupCycles) {
           peakKb = std::max(peakKb, kb);
@@ -96,6 +108,7 @@ TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
     }
     glFinish();
     endKb = residentKb();
+    endHeapKb = heapInUseKb();
     peakKb = std::max(peakKb, endKb);
     inScene = gl::liveObjectCounts();
     regenerations = scene->simulation().regenerations();
@@ -108,17 +121,21 @@ TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
     inSceneTotal += c;
   std::printf(
       "soak: %llu frames at %dx%d, %llu regenerations; RSS after warm-up %ld KB, end %ld KB, peak %ld KB "
-      "(growth %+ld KB, peak %+ld KB); live GL objects in the scene %d (%s), baseline %s, after %s; "
+      "(growth %+ld KB, peak %+ld KB); malloc heap in use %ld -> %ld KB (%+ld KB); live GL objects in the "
+      "scene %d (%s), baseline %s, after %s; "
       "GL errors %d\n",
       static_cast<unsigned long long>(frames), kSize.x, kSize.y,
       static_cast<unsigned long long>(regenerations), warmKb, endKb, peakKb, endKb - warmKb, peakKb - warmKb,
-      inSceneTotal, countsText(inScene).c_str(), countsText(baseline).c_str(), countsText(after).c_str(),
-      gl::debugErrorCount());
+      warmHeapKb, endHeapKb, endHeapKb - warmHeapKb, inSceneTotal, countsText(inScene).c_str(),
+      countsText(baseline).c_str(), countsText(after).c_str(), gl::debugErrorCount());
   RecordProperty("rss_growth_kb", static_cast<int>(endKb - warmKb));
+  RecordProperty("heap_growth_kb", static_cast<int>(endHeapKb - warmHeapKb));
   RecordProperty("rss_peak_growth_kb", static_cast<int>(peakKb - warmKb));
   RecordProperty("gl_objects_in_scene", inSceneTotal);
-  EXPECT_GE(regenerations, frames / kCycle); // the session really regenerated once per cycle
-  EXPECT_GT(inSceneTotal, 50);               // the counters see the scene's objects
+  if (!std::getenv("TERRANAUT_SOAK_SCRIPT")) {
+    EXPECT_GE(regenerations, frames / kCycle); // the session really regenerated once per cycle
+  }
+  EXPECT_GT(inSceneTotal, 50); // the counters see the scene's objects
   EXPECT_LE(peakKb - warmKb, kMaxGrowthKb);
   EXPECT_EQ(countsText(after), countsText(baseline));
   EXPECT_NO_GL_ERRORS();
