@@ -49,8 +49,13 @@ add_test(NAME gltf_corpus_sanitized
 # --- end astronaut block ----------------------------------------------------------------------------
 
 # --- game feel: scripted playtest sessions over seeds 1-20, goal thresholds (owner: issue 16) -------
-# No GL: the sessions run on the engine-free Simulation (~15 s CPU). --check-movement fails on stuck
-# time, spawn aim, astronaut screen coverage and the spawn camera under the cloud base.
-add_test(NAME playtest_ci COMMAND playtest --seeds 1-20 --quick --check-movement)
+# No GL: the sessions run on the engine-free Simulation (~15 s CPU). --check fails on stuck time, spawn
+# aim, astronaut screen coverage, the camera closer than 1.5 to the helmet or inside terrain, and the
+# spawn camera above the cloud base.
+add_test(NAME playtest_ci COMMAND playtest --seeds 1-20 --quick --check)
 set_tests_properties(playtest_ci PROPERTIES TIMEOUT 300 LABELS game)
+# The head-distance check can fail: fully zoomed in (2.5) is closer than a floor of 3.
+add_test(NAME playtest_check_fails COMMAND playtest --seeds 1 --quick --session zoom --check --min-head-distance 3)
+set_tests_properties(playtest_check_fails PROPERTIES TIMEOUT 120 LABELS game
+  PASS_REGULAR_EXPRESSION "seed 1: zoom camera [0-9.]+ from the head \\(want >= 3")
 # --- end game feel block -----------------------------------------------------------------------------

@@ -174,6 +174,7 @@ void GameScene::render(glm::ivec2 size) {
   const auto& st = sim_.controller().state();
   const glm::mat4 model = glm::translate(glm::mat4(1.0f), st.position) * glm::mat4_cast(sim_.controller().orientation());
   astronautGpu_->setPose(animation_->pose(), model);
+  astronautGpu_->setOpacity(1.0f - sim_.camera().astronautFade()); // dithered out when the camera is forced close
   renderer_->render(frameInputs());
   bakePending_ = false;
   dtSinceRender_ = 0.0;

@@ -1,5 +1,6 @@
 // OrbitCamera: yaw/pitch in the tangent frame, basis-built rotation, shoulder offset, sphere-cast
-// arm with a swing-up that keeps the minimum distance, smoothed pivot height.
+// arm with a swing-up (then a swing round, then a rising pivot) that keeps the minimum distance to the
+// helmet, smoothed pivot height.
 #include "game/orbit_camera.h"
 
 #include "game/framing.h"
@@ -74,6 +75,37 @@ float OrbitCamera::castArm(const planet::PlanetDensity& density, glm::vec3 from,
   return std::max(clear, 0.0f);
 }
 
+float OrbitCamera::armClear(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 dir,
+                            glm::vec3 side) const {
+  // Terrain, and the camera ceiling under the cloud base (src/planet/world_layout.h).
+  const float terrain = castArm(density, from, dir, side, distance_);
+  return std::min(terrain, std::max(planet::distanceToRadius(from, dir, planet::kCameraCeilingRadius), 0.0f));
+}
+
+OrbitCamera::ArmChoice OrbitCamera::searchArm(const planet::PlanetDensity& density, glm::vec3 from,
+                                              glm::vec3 h, glm::vec3 up, float minArm) const {
+  // The lowest swing up from the player's pitch, then the smallest swing round the head, whose arm is
+  // clear for minArm and ends at least minArm from the helmet (an arm swung toward the shoulder side
+  // ends nearer to it than its length).
+  ArmChoice best;
+  for (float swing : {0.0f, 0.6f, -0.6f, 1.2f, -1.2f, 1.9f, -1.9f, 2.5f, -2.5f, 3.14159265f}) {
+    const glm::vec3 hs = rotateAbout(h, up, swing);
+    const glm::vec3 hsSide = glm::normalize(glm::cross(hs, up));
+    for (float l = 0.0f;; l += kCamLiftStep) {
+      const float p = std::min(pitch_ + l, std::max(kCamLiftMax, pitch_));
+      const glm::vec3 dir = armDirection(hs, up, p);
+      const float clear = armClear(density, from, dir, hsSide);
+      if (clear >= minArm && glm::length(from + dir * minArm - helmet_) >= minArm - 1e-4f)
+        return {true, p - pitch_, swing, clear};
+      if (clear > best.clear)
+        best = {false, p - pitch_, swing, clear};
+      if (p >= kCamLiftMax)
+        break;
+    }
+  }
+  return best;
+}
+
 void OrbitCamera::update(const planet::PlanetDensity& density, glm::vec3 footPosition, glm::vec3 up,
                          float dt) {
   reference_ = transportTangent(reference_, up, forward_);
@@ -83,80 +115,82 @@ void OrbitCamera::update(const planet::PlanetDensity& density, glm::vec3 footPos
 
   // Pivot: the head, its height low-passed so stepping over rough ground does not shake the view.
   const float r = glm::length(footPosition);
+  helmet_ = up * (r + kLookHeight);
   if (snap || pivotHeight_ < 0.0f) {
     pivotHeight_ = r;
   } else {
     pivotHeight_ += (r - pivotHeight_) * (1.0f - std::exp(-kCamPivotRate * dt));
     pivotHeight_ = std::clamp(pivotHeight_, r - kCamPivotLag, r + kCamPivotLag);
   }
-  target_ = up * (pivotHeight_ + kLookHeight);
 
-  // The lowest swing up (from the player's pitch) that leaves the arm at least the minimum length;
-  // if no pitch does (a wall right behind the head), the arm also swings round the head. If nothing
-  // fits round the smoothed pivot (it lags a landing, up under a ceiling), the pivot snaps to the head.
+  // Pivots tried in order until one has an arm that fits: the smoothed one, the head itself (the
+  // smoothed one lags a landing, up under a ceiling), then points above the head (terrain raised over
+  // it, or a pocket too small to back out of: the view rises out of the ground rather than collapse).
   const float minArm = std::min(kCamHelmetMinDistance, distance_);
-  float neededLift = 0.0f, neededSwing = 0.0f;
-  bool found = false;
+  ArmChoice choice;
+  target_ = up * (pivotHeight_ + kLookHeight);
   glm::vec3 from = target_;
-  for (int attempt = 0; attempt < 2 && !found; ++attempt) {
-    if (attempt == 1) {
-      if (pivotHeight_ == r)
-        break;
+  for (int attempt = 0; attempt < 2 + kCamPivotRiseSteps && !choice.found; ++attempt) {
+    if (attempt == 1 && pivotHeight_ == r)
+      continue;
+    const float height =
+        attempt == 0 ? pivotHeight_ : r + kCamPivotRiseStep * static_cast<float>(attempt - 1);
+    if (attempt > 0)
       pivotHeight_ = r;
-      target_ = up * (pivotHeight_ + kLookHeight);
-    }
+    const glm::vec3 pivot = up * (height + kLookHeight);
+    if (density.sampleDensity(pivot) <= 0.0f)
+      continue; // inside terrain: nothing to cast from
     // Over the right shoulder, unless terrain stands right there.
     float shoulder = kCamShoulder;
-    if (auto hit = density.raycast(target_, side, kCamShoulder + kCamProbeRadius))
+    if (auto hit = density.raycast(pivot, side, kCamShoulder + kCamProbeRadius))
       shoulder = std::max(0.0f, hit->distance - kCamProbeRadius);
-    from = target_ + side * shoulder;
-    float best = -1.0f;
-    for (float swing : {0.0f, 0.6f, -0.6f, 1.2f, -1.2f, 1.9f, -1.9f, 3.14159265f}) {
-      const glm::vec3 hs = rotateAbout(h, up, swing);
-      for (float l = 0.0f; !found; l += kCamLiftStep) {
-        const float p = std::min(pitch_ + l, std::max(kCamLiftMax, pitch_));
-        const glm::vec3 dir = armDirection(hs, up, p);
-        const float clear = castArm(density, from, dir, glm::normalize(glm::cross(hs, up)), distance_);
-        // Measured to the head: an arm swung toward the shoulder side ends nearer to it than its length.
-        if (glm::length(from + dir * std::min(clear, minArm) - target_) >= minArm - 1e-4f && clear >= minArm)
-          found = true;
-        if (found || clear > best)
-          best = clear, neededLift = p - pitch_, neededSwing = swing;
-        if (p >= kCamLiftMax)
-          break;
-      }
-      if (found)
-        break;
+    const ArmChoice c = searchArm(density, pivot + side * shoulder, h, up, minArm);
+    if (c.found || c.clear > choice.clear || attempt == 0) {
+      choice = c;
+      target_ = pivot;
+      from = pivot + side * shoulder;
     }
   }
-  if (snap || neededSwing != swing_ || neededLift >= lift_) {
-    lift_ = neededLift; // swing up (or round) at once: never show the inside of a hill
-    swing_ = neededSwing;
+  if (!choice.found && density.sampleDensity(position_) > 0.0f &&
+      glm::length(position_ - helmet_) >= minArm && !snap) {
+    // Nothing fits this step (the head buried for a frame by a brush): hold the last view.
+    occluded_ = true;
+    return;
+  }
+
+  if (snap || choice.swing != swing_ || choice.lift >= lift_) {
+    lift_ = choice.lift; // swing up (or round) at once: never show the inside of a hill
+    swing_ = choice.swing;
   } else {
-    lift_ += (neededLift - lift_) * (1.0f - std::exp(-kCamLiftReturnRate * dt));
+    lift_ += (choice.lift - lift_) * (1.0f - std::exp(-kCamLiftReturnRate * dt));
   }
 
   const glm::vec3 hs = rotateAbout(h, up, swing_);
   const glm::vec3 hsSide = glm::normalize(glm::cross(hs, up));
   glm::vec3 back = armDirection(hs, up, pitch_ + lift_);
-  float allowed = castArm(density, from, back, hsSide, distance_);
-  if (found && allowed < minArm) {
-    // Easing down passed through a blocked pitch (terrain above the arm): hold the lowest clear one.
-    lift_ = neededLift;
-    back = armDirection(hs, up, pitch_ + lift_);
-    allowed = castArm(density, from, back, hsSide, distance_);
-  }
-  occluded_ = allowed < distance_ - 1e-4f;
-  // Stay under the cloud base (src/planet/world_layout.h): pull in along the same arm.
-  allowed = std::min(allowed, std::max(planet::distanceToRadius(from, back, planet::kCameraCeilingRadius), 0.0f));
+  occluded_ = castArm(density, from, back, hsSide, distance_) < distance_ - 1e-4f;
+  float allowed = armClear(density, from, back, hsSide);
   if (snap || allowed < actualDistance_) {
     actualDistance_ = allowed; // snap in
   } else {
     actualDistance_ += (allowed - actualDistance_) * (1.0f - std::exp(-kCamReturnRate * dt));
     actualDistance_ = std::max(actualDistance_, std::min(allowed, minArm)); // the ease never starts inside
   }
-
   position_ = from + back * actualDistance_;
+  if (choice.found && (actualDistance_ < minArm || glm::length(position_ - helmet_) < minArm - 1e-4f)) {
+    // The eased swing passed through a blocked pitch (terrain above the arm) or ends near the head:
+    // hold the chosen clear arm.
+    lift_ = choice.lift;
+    back = armDirection(hs, up, pitch_ + lift_);
+    actualDistance_ = std::max(armClear(density, from, back, hsSide), minArm);
+    position_ = from + back * actualDistance_;
+  }
+  // A ridge thinner than the gaps between the probe's rays can still hold the end point: pull in to air.
+  while (density.sampleDensity(position_) < kCamAirDensity && actualDistance_ > minArm) {
+    actualDistance_ = std::max(actualDistance_ - 0.1f, minArm);
+    position_ = from + back * actualDistance_;
+  }
+
   forward_ = -back;
   right_ = glm::normalize(glm::cross(forward_, up));
   up_ = glm::cross(right_, forward_);

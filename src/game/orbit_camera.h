@@ -1,9 +1,10 @@
 // OrbitCamera: third-person orbit in the astronaut's local tangent frame (spec §4). Its forward
 // reference is a tangent vector parallel-transported with the player. Beyond the spec (issue 16): the
 // view looks past the right shoulder, the arm is sphere-cast against the terrain (snaps in, eases
-// out), it never comes closer than kCamHelmetMinDistance to the head (a blocked arm swings up over
-// the head, or round it, instead), and the pivot's height is smoothed so rough ground does not shake the
-// view.
+// out), it never comes closer than kCamHelmetMinDistance to the helmet (a blocked arm swings up over
+// the head, or round it, instead; where nothing fits round the head, e.g. ground raised over it, the
+// pivot rises out of the ground), its end point never lies in terrain, and the pivot's height is
+// smoothed so rough ground does not shake the view.
 #pragma once
 
 #include "planet/planet_density.h"
@@ -31,6 +32,9 @@ inline constexpr float kCamLiftMax = 1.5f;           // ...up to this pitch (alm
 inline constexpr float kCamLiftReturnRate = 2.5f;    // 1/s, the swing eases back down once clear
 inline constexpr float kCamPivotRate = 12.0f;        // 1/s, the pivot height follows the foot
 inline constexpr float kCamPivotLag = 0.6f;          // units: the smoothed height never lags more
+inline constexpr float kCamAirDensity = 0.05f;       // the camera's end point stays above this density
+inline constexpr float kCamPivotRiseStep = 0.4f;     // a pivot with no arm that fits rises in these steps...
+inline constexpr int kCamPivotRiseSteps = 8;         // ...up to this many above the head
 inline constexpr float kCamReturnRate = 4.0f;        // 1/s, exponential ease back out
 inline constexpr float kCamFovY = 1.04719755f;       // 60 degrees
 inline constexpr float kCamNear = 0.1f;
@@ -58,13 +62,14 @@ public:
   glm::vec3 forward() const { return forward_; }
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
-  glm::vec3 target() const { return target_; } // the pivot: foot + up * kLookHeight (height smoothed)
+  glm::vec3 target() const { return target_; }       // the pivot: foot + up * kLookHeight (height smoothed)
   glm::vec3 reference() const { return reference_; } // the transported tangent yaw is measured from
   float yaw() const { return yaw_; }
   float pitch() const { return pitch_; }
   float distance() const { return distance_; }             // the zoom the player asked for
   float actualDistance() const { return actualDistance_; } // arm length after the terrain pull-in
-  float headDistance() const { return glm::length(position_ - target_); } // includes the shoulder offset
+  glm::vec3 helmet() const { return helmet_; }             // foot + up * kLookHeight, not smoothed
+  float headDistance() const { return glm::length(position_ - helmet_); } // includes the shoulder offset
   float lift() const { return lift_; }   // extra pitch a blocked arm swung up by
   float swing() const { return swing_; } // yaw it swung round the head by
   bool occluded() const { return occluded_; }
@@ -77,7 +82,15 @@ private:
   // Clear length of the arm from `from` along `dir` (up to maxLen), cast as a kCamProbeRadius sphere.
   float castArm(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 dir, glm::vec3 side,
                 float maxLen) const;
+  // castArm up to distance_, also stopped by the camera ceiling.
+  float armClear(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 dir, glm::vec3 side) const;
   glm::vec3 armDirection(glm::vec3 h, glm::vec3 up, float pitch) const;
+  struct ArmChoice {
+    bool found = false; // clear for the minimum arm and far enough from the helmet
+    float lift = 0.0f, swing = 0.0f, clear = -1.0f;
+  };
+  ArmChoice searchArm(const planet::PlanetDensity& density, glm::vec3 from, glm::vec3 h, glm::vec3 up,
+                      float minArm) const;
 
   glm::vec3 reference_{0.0f, 1.0f, 0.0f}; // transported tangent; yaw is measured from it
   float yaw_ = 0.0f;
@@ -93,6 +106,7 @@ private:
   glm::vec3 right_{1.0f, 0.0f, 0.0f};
   glm::vec3 up_{0.0f, 1.0f, 0.0f};
   glm::vec3 target_{0.0f};
+  glm::vec3 helmet_{0.0f};
 };
 
 } // namespace terranaut::game

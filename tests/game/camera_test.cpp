@@ -138,6 +138,31 @@ TEST(OrbitCamera, NeverComesCloserThanTheMinimumToTheHead) {
   EXPECT_EQ(cam.swing(), 0.0f);
 }
 
+// A brush raised the ground over the astronaut's head (playtest seed 19, walls): every arm from the
+// head starts inside terrain. The view rises out of the ground instead of collapsing onto the helmet.
+TEST(OrbitCamera, HeadBuriedByRaisedGroundKeepsTheMinimumDistance) {
+  const glm::vec3 up(0, 0, 1), foot = up * kPlanetRadius;
+  Box mound = radialBox(up, {0, 1, 0}, kPlanetRadius - 1.0f, kPlanetRadius + 2.4f, 2.5f, 2.5f);
+  PlanetDensity open = sphereDensity();
+  PlanetDensity buried(64);
+  fillField(buried, [mound](glm::vec3 p) { return std::min(sphereSdf(p), mound.sdf(p)); });
+  ASSERT_LT(buried.sampleDensity(foot + up * kLookHeight), 0.0f) << "the head is really inside";
+
+  for (bool warm : {false, true}) {
+    OrbitCamera cam;
+    cam.reset(up, {0, 1, 0});
+    if (warm)
+      for (int i = 0; i < 10; ++i)
+        cam.update(open, foot, up, kFixedDt); // a settled view first, then the ground rises
+    for (int i = 0; i < 20; ++i) {
+      cam.update(buried, foot, up, i == 0 && !warm ? 0.0f : kFixedDt);
+      ASSERT_GE(cam.headDistance(), kCamHelmetMinDistance - 1e-3f) << "warm " << warm << " update " << i;
+      ASSERT_GT(buried.sampleDensity(cam.position()), 0.0f) << "warm " << warm << " update " << i;
+    }
+    EXPECT_NEAR(glm::length(cam.helmet() - (foot + up * kLookHeight)), 0.0f, 1e-4f);
+  }
+}
+
 TEST(OrbitCamera, FadeCurve) {
   EXPECT_EQ(astronautFadeForDistance(kFadeStart + 0.01f), 0.0f);
   EXPECT_EQ(astronautFadeForDistance(10.0f), 0.0f);

@@ -22,6 +22,7 @@ struct Args {
   std::uint64_t firstSeed = 1, lastSeed = 20;
   bool quick = false, check = false, checkCamera = true, fade = true;
   int grid = 64;
+  double minHeadDistance = 1.5;  // the goal table's camera-to-helmet floor
   std::string json, sheet, only; // only: run just this session (debugging)
   playtest::SheetOptions sheetOptions;
 };
@@ -92,6 +93,11 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
     } else if (f == "--keyframes") {
       if (!(v = value()) || (a.sheetOptions.keyframes = std::atoi(v)) < 1 || a.sheetOptions.keyframes > 16)
         return err = "--keyframes wants 1..16", false;
+    } else if (f == "--min-head-distance") {
+      char* end = nullptr;
+      if (!(v = value()) || (a.minHeadDistance = std::strtod(v, &end), *end != '\0') ||
+          !(a.minHeadDistance >= 0.0) || a.minHeadDistance > 100.0)
+        return err = "--min-head-distance wants 0..100", false;
     } else if (f == "--grid") {
       if (!(v = value()) || (a.grid = std::atoi(v)) < 32 || a.grid > 256)
         return err = "--grid wants 32..256", false;
@@ -109,7 +115,7 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
 }
 
 // Thresholds of the goal table; each failure is one line on stderr.
-int checkSeed(const nlohmann::json& seed, bool camera, std::string& report) {
+int checkSeed(const nlohmann::json& seed, bool camera, double minHeadDistance, std::string& report) {
   int fails = 0;
   auto fail = [&](const std::string& what) {
     report += "seed " + std::to_string(seed["seed"].get<int>()) + ": " + what + "\n";
@@ -121,9 +127,9 @@ int checkSeed(const nlohmann::json& seed, bool camera, std::string& report) {
     if (s["coverage_frames_over_30"].get<int>() > 0)
       fail(name + " astronaut > 30% of the screen in " +
            std::to_string(s["coverage_frames_over_30"].get<int>()) + " frames");
-    if (camera && s["camera_min_head_distance"].get<double>() < 1.5)
+    if (camera && s["camera_min_head_distance"].get<double>() < minHeadDistance)
       fail(name + " camera " + std::to_string(s["camera_min_head_distance"].get<double>()) +
-           " from the head (want >= 1.5)");
+           " from the head (want >= " + std::to_string(minHeadDistance) + ")");
     if (camera && s["camera_in_terrain_frames"].get<int>() > 0)
       fail(name + " camera inside terrain in " + std::to_string(s["camera_in_terrain_frames"].get<int>()) +
            " frames");
@@ -183,7 +189,7 @@ int main(int argc, char** argv) {
       sj["sessions"][s.name] = stats.json();
     }
     if (a.check)
-      fails += checkSeed(sj, a.checkCamera, report);
+      fails += checkSeed(sj, a.checkCamera, a.minHeadDistance, report);
     out["seeds"].push_back(sj);
   }
   // The goal table: worst case over the seeds.

@@ -143,7 +143,7 @@ FrameSample measure(const game::Simulation& sim, const InputState& input, glm::v
   d -= glm::dot(d, st.up) * st.up;
   s.tangentSpeed = glm::length(d) / game::kFixedDt;
   s.aimHit = sim.brushHit().valid;
-  s.headDistance = glm::length(cam.position() - cam.target());
+  s.headDistance = glm::length(cam.position() - (st.position + st.up * game::kLookHeight)); // the real helmet
   game::ViewRays v{cam.position(), cam.forward(), cam.right(), cam.up(), game::kCamFovY, 16.0f / 9.0f};
   const float fade = useFade ? cam.astronautFade() : 0.0f;
   s.coverage = game::screenCoverage(v, game::astronautProxy(st.position, st.up)) * (1.0f - fade);

@@ -27,7 +27,7 @@ struct FrameSample {
   bool moveHeld = false;
   float tangentSpeed = 0.0f; // u/s actually moved along the surface this step
   bool aimHit = false;
-  float headDistance = 0.0f; // camera to the head (the orbit target)
+  float headDistance = 0.0f; // camera to the helmet (foot + up * kLookHeight, not the smoothed pivot)
   float coverage = 0.0f;     // screen fraction the drawn astronaut covers (capsule proxy x (1 - fade))
   bool cameraInTerrain = false;
   float latitude = 0.0f;

@@ -156,6 +156,7 @@ void AstronautRenderer::drawGBuffer(GLuint /*viewUbo: bound at binding 0 by the 
   glBindVertexArray(vao_.id());
   glBindSampler(0, sampler_.id());
   const GLint baseColor = gbuffer_.uniform("uBaseColor"), material = gbuffer_.uniform("uMaterial");
+  glUniform1f(gbuffer_.uniform("uOpacity"), opacity_);
   for (const DrawRange& r : draws_) {
     const GpuMaterial m = r.material >= 0 && std::size_t(r.material) < materials_.size()
                               ? materials_[std::size_t(r.material)]
@@ -169,6 +170,8 @@ void AstronautRenderer::drawGBuffer(GLuint /*viewUbo: bound at binding 0 by the 
   glBindSampler(0, 0);
   glBindVertexArray(GLuint(prevVao));
 }
+
+void AstronautRenderer::setOpacity(float opacity) { opacity_ = std::clamp(opacity, 0.0f, 1.0f); }
 
 void AstronautRenderer::drawShadow(const glm::mat4& lightViewProj, int /*cascade*/) {
   GLint prevVao = 0;

@@ -46,6 +46,11 @@ public:
   void drawShadow(const glm::mat4& lightViewProj, int cascade) override;
   std::uint64_t triangleCount() const override { return indexCount_ / 3; }
 
+  // 1 drawn .. 0 gone: the G-buffer draw discards a per-frame ordered dither of the rest (the camera
+  // forced close, 1 - OrbitCamera::astronautFade()). Shadows keep the whole figure.
+  void setOpacity(float opacity);
+  float opacity() const { return opacity_; }
+
   const PaletteLayout& layout() const { return layout_; }
   std::size_t vertexCount() const { return vertexCount_; }
   // Synchronous read-backs (tests): this frame's or the previous frame's skinned vertices.
@@ -80,6 +85,7 @@ private:
   std::vector<DrawRange> draws_;
   std::vector<glm::mat4> paletteScratch_, globalsScratch_;
   glm::mat4 modelMatrix_{1.0f};
+  float opacity_ = 1.0f;
   int cur_ = 0;
   bool skinnedThisPose_ = false; // the current pose has been skinned into skinned_[cur_]
   bool prevValid_ = false;       // skinned_[1 - cur_] holds the previous frame's pose
