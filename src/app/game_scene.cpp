@@ -4,6 +4,7 @@
 
 #include "app/atomic_file.h"
 #include "app/bench_report.h"
+#include "app/brush_gizmo.h"
 #include "app/hud.h"
 #include "app/hud_profiler.h"
 #include "app/save_slots.h"
@@ -145,11 +146,7 @@ passes::FrameInputs GameScene::frameInputs() const {
   in.camera.nearPlane = game::kCamNear;
   in.towardSun = sim_.towardSunDir();
   in.sunMovedPastGate = bakePending_;
-  const auto& hit = sim_.brushHit();
-  in.brush.visible = hit.valid;
-  in.brush.center = hit.position;
-  in.brush.radius = hit.radius;
-  in.brush.carve = hit.mode == game::BrushMode::Carve;
+  in.brush = brushGizmoInputs(sim_.brushHit(), cam.forward()); // aim ray = camera forward (game_state.cpp)
   in.autoExposure = sim_.exposureMode() == game::ExposureMode::Auto;
   in.fixedExposure = game::kFixedExposure;
   in.clouds = !options_.noClouds;

@@ -47,11 +47,27 @@ struct CameraInputs {
   float nearPlane = 0.1f;
 };
 
+// How the gizmo reads per kind (colours in src/passes/gizmo_pass.cpp, README "Brushes"). The renderer
+// does not know the game's brush types: the game maps its BrushKind onto these.
+enum class BrushLook { Sculpt, Smooth, Flatten, Stamp };
+enum class BrushShape { Sphere = 0, Cube = 1, Cylinder = 2 }; // = uShape in glsl/gizmo/brush.comp.glsl
+
 struct BrushInputs {
   bool visible = false;
   glm::vec3 center{0.0f};
   float radius = 3.0f;
-  bool carve = false; // red when carving, green when adding
+  bool carve = false; // sculpt: red when carving, green when adding; stamp: pink / violet
+  BrushLook look = BrushLook::Sculpt;
+  // Stamp: the shape drawn instead of the sphere, half size shapeHalf, axes up (the radial up) and
+  // forward (a hint, made perpendicular to up), as planet::stamp builds them.
+  BrushShape shape = BrushShape::Sphere;
+  float shapeHalf = 0.0f;
+  glm::vec3 shapeUp{0.0f, 1.0f, 0.0f};
+  glm::vec3 shapeForward{0.0f, 0.0f, -1.0f};
+  // Flatten: the plane (point, unit normal into air) drawn as a disc where it cuts the sphere.
+  bool plane = false;
+  glm::vec3 planePoint{0.0f};
+  glm::vec3 planeNormal{0.0f, 1.0f, 0.0f};
 };
 
 struct FrameInputs {

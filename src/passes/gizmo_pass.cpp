@@ -1,7 +1,40 @@
-// BrushGizmoPass: one small rasterised draw with alpha blending into the HDR target.
+// BrushGizmoPass: one compute dispatch over the HDR target (load, blend, store per covered pixel).
 #include "passes/gizmo_pass.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+
 namespace terranaut::passes {
+namespace {
+
+// Orthonormal right/up/forward columns for the stamp; a forward hint along up falls back to any
+// perpendicular so a degenerate aim still draws the shape.
+glm::mat3 shapeFrame(glm::vec3 up, glm::vec3 forward) {
+  up = glm::length(up) > 1e-6f ? glm::normalize(up) : glm::vec3(0.0f, 1.0f, 0.0f);
+  forward -= up * glm::dot(forward, up);
+  if (!(glm::length(forward) > 1e-6f))
+    forward = std::fabs(up.x) < 0.9f ? glm::cross(up, glm::vec3(1.0f, 0.0f, 0.0f))
+                                     : glm::cross(up, glm::vec3(0.0f, 0.0f, 1.0f));
+  forward = glm::normalize(forward);
+  return glm::mat3(glm::cross(up, forward), up, forward); // right as planet::stampDistance builds it
+}
+
+} // namespace
+
+glm::vec3 brushGizmoColor(const BrushInputs& brush) {
+  switch (brush.look) {
+  case BrushLook::Sculpt:
+    return brush.carve ? glm::vec3(1.0f, 0.12f, 0.08f) : glm::vec3(0.15f, 1.0f, 0.2f);
+  case BrushLook::Smooth:
+    return glm::vec3(0.15f, 0.5f, 1.0f);
+  case BrushLook::Flatten:
+    return glm::vec3(1.0f, 0.65f, 0.05f);
+  case BrushLook::Stamp:
+    return brush.carve ? glm::vec3(1.0f, 0.2f, 0.65f) : glm::vec3(0.65f, 0.25f, 1.0f);
+  }
+  return glm::vec3(1.0f);
+}
 
 BrushGizmoPass::BrushGizmoPass(const gl::ShaderLoader& loader)
     : program_(gl::Program::compute(loader, "gizmo/brush.comp.glsl")) {}
@@ -19,10 +52,24 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
       },
       [this, brush](const Data& data, rg::PassResources& res) {
         program_.use();
-        const glm::vec3 color = brush.carve ? glm::vec3(1.0f, 0.12f, 0.08f) : glm::vec3(0.15f, 1.0f, 0.2f);
-        glUniform4f(program_.uniform("uSphere"), brush.center.x, brush.center.y, brush.center.z, brush.radius);
+        const glm::vec3 color = brushGizmoColor(brush);
+        const bool shaped =
+            brush.look == BrushLook::Stamp && brush.shape != BrushShape::Sphere && brush.shapeHalf > 0.0f;
+        const glm::mat3 frame = shapeFrame(brush.shapeUp, brush.shapeForward);
+        const bool plane =
+            brush.look == BrushLook::Flatten && brush.plane && glm::length(brush.planeNormal) > 1e-6f;
+        const glm::vec3 n = plane ? glm::normalize(brush.planeNormal) : glm::vec3(0.0f, 1.0f, 0.0f);
+        glUniform4f(program_.uniform("uSphere"), brush.center.x, brush.center.y, brush.center.z,
+                    brush.radius);
         glUniform3f(program_.uniform("uColor"), color.x, color.y, color.z);
         glUniform1f(program_.uniform("uAlpha"), 0.3f);
+        glUniform1i(program_.uniform("uShape"), shaped ? static_cast<int>(brush.shape) : 0);
+        glUniformMatrix3fv(program_.uniform("uShapeFrame"), 1, GL_FALSE, glm::value_ptr(frame));
+        glUniform1f(program_.uniform("uShapeHalf"), brush.shapeHalf);
+        glUniform1i(program_.uniform("uPlaneOn"), plane ? 1 : 0);
+        glUniform4f(program_.uniform("uPlane"), n.x, n.y, n.z, glm::dot(n, brush.planePoint));
+        glUniform3f(program_.uniform("uPlaneColor"), kFlattenPlaneColor.x, kFlattenPlaneColor.y,
+                    kFlattenPlaneColor.z);
         glBindTextureUnit(0, res.texture(data.depth));
         glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
         const auto& desc = res.desc(data.hdr);

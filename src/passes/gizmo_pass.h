@@ -1,6 +1,7 @@
-// BrushGizmoPass: the translucent brush sphere (green add, red carve) blended into the HDR after
-// lighting, tested against the scene depth; never in the G-buffer. Compute, not raster: the sphere
-// can cover most of the screen, and fragment shaders are slow on the NVIDIA target.
+// BrushGizmoPass: the translucent brush gizmo blended into the HDR after lighting, tested against the
+// scene depth; never in the G-buffer. Its colour says the brush kind (brushGizmoColor), a stamp shows
+// its cube or cylinder, and the flatten brush shows its plane as a disc inside the sphere. Compute, not
+// raster: the sphere can cover most of the screen, and fragment shaders are slow on the NVIDIA target.
 #pragma once
 #include "gl/objects.h"
 #include "gl/program.h"
@@ -9,15 +10,20 @@
 
 namespace terranaut::passes {
 
+// Linear HDR colour per kind: sculpt green add / red carve, smooth blue, flatten amber (plane white),
+// stamp violet add / pink carve.
+glm::vec3 brushGizmoColor(const BrushInputs& brush);
+inline constexpr glm::vec3 kFlattenPlaneColor{0.95f, 0.95f, 1.0f};
+
 class BrushGizmoPass {
 public:
   explicit BrushGizmoPass(const gl::ShaderLoader& loader);
-  // Blends the sphere into hdr (read-modify-write), depth-tested against depth.
+  // Blends the gizmo into hdr (read-modify-write), depth-tested against depth.
   rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
                         const BrushInputs& brush);
 
 private:
-  gl::Program program_; // compute: analytic ray-sphere per pixel (see glsl/gizmo/brush.comp.glsl)
+  gl::Program program_; // compute: analytic ray hit per pixel (see glsl/gizmo/brush.comp.glsl)
 };
 
 } // namespace terranaut::passes

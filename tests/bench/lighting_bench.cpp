@@ -39,7 +39,9 @@ void BM_LightingFrame(benchmark::State& state) {
   in.camera.forward = glm::normalize(glm::vec3(0.0f, 21.0f, 0.0f) - in.camera.position);
   in.towardSun = glm::normalize(glm::vec3(0.55f, 0.8f, 0.35f));
   in.disableHorizonFade = true;
-  in.brush = {true, glm::vec3(-2.5f, 20.3f, 2.5f), 2.0f, false};
+  in.brush.visible = true;
+  in.brush.center = glm::vec3(-2.5f, 20.3f, 2.5f);
+  in.brush.radius = 2.0f;
   for (auto _ : state) {
     renderer.render(in);
     ++in.frame;
