@@ -47,16 +47,21 @@ std::string checkOne(const NamedPath& out) {
   return {};
 }
 
+// --load X --save X continues a game in place: the save replaces the file by rename only after the load
+// has read it at start-up (src/io/atomic_write.h), so this one pair may share a file.
+bool mayShare(const NamedPath& out, const NamedPath& in) { return out.flag == "--save" && in.flag == "--load"; }
+
 } // namespace
 
 std::vector<NamedPath> outputPaths(const Options& o) {
   return {{"--screenshot", o.screenshot}, {"--dump-state", o.dumpState},        {"--trace", o.trace},
           {"--export-mesh", o.exportMesh}, {"--export-density", o.exportDensity}, {"--dump-graph", o.dumpGraph},
-          {"--record", o.record}};
+          {"--record", o.record}, {"--save", o.save}};
 }
 
 std::vector<NamedPath> inputPaths(const Options& o) {
-  return {{"--script", o.script}, {"--view-model", o.viewModel}, {"--astronaut", o.astronaut}, {"--timedemo", o.timedemo}};
+  return {{"--script", o.script}, {"--view-model", o.viewModel}, {"--astronaut", o.astronaut}, {"--timedemo", o.timedemo},
+          {"--load", o.load}};
 }
 
 std::string checkOutputPaths(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
@@ -68,7 +73,7 @@ std::string checkOutputPaths(const std::vector<NamedPath>& outputs, const std::v
       if (!outputs[k].path.empty() && sameFile(outputs[k].path, out.path))
         return outputs[k].flag + " and " + out.flag + " name the same file " + shown(out.path);
     for (const NamedPath& in : inputs)
-      if (!in.path.empty() && sameFile(in.path, out.path))
+      if (!in.path.empty() && !mayShare(out, in) && sameFile(in.path, out.path))
         return out.flag + " " + shown(out.path) + " is the input of " + in.flag + " (it would be overwritten)";
   }
   return {};

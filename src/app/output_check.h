@@ -1,6 +1,7 @@
 // Checks every output path of a run before it starts (exit 2 at once instead of a failure after the
 // whole run): the directory exists and a file can be created in it, the path is not a directory or a
 // device, no two outputs name one file, and no output is one of the run's inputs.
+// (--save may name its own --load file: see output_check.cpp.)
 #pragma once
 
 #include <string>

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace tt = terranaut::testing;
 namespace fs = std::filesystem;
@@ -50,6 +51,57 @@ TEST(OutputPaths, BadOutputPathsExitTwoBeforeTheRun) {
   EXPECT_NE(out.find("is the input of --script"), std::string::npos) << out;
   EXPECT_EQ(run("--size 16384x16384 --headless", &out), 2);
   EXPECT_NE(out.find("more than the limit of 33177600"), std::string::npos) << out;
+}
+
+// --save is written only at the end of a game run, so a bad path used to surface after all of it.
+TEST(OutputPaths, BadSavePathExitsTwoBeforeTheRun) {
+  std::string out;
+  const std::string missing = (dir() / "nosuchdir/game.sav").string();
+  EXPECT_EQ(run(kRun + "--save " + missing, &out), 2);
+  EXPECT_NE(out.find("--save '" + missing + "': directory '" + (dir() / "nosuchdir").string() + "' does not exist"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("backend"), std::string::npos) << "the run started: " << out;
+  fs::create_directories(dir() / "savedir");
+  EXPECT_EQ(run(kRun + "--save " + (dir() / "savedir").string(), &out), 2);
+  EXPECT_NE(out.find("--save '" + (dir() / "savedir").string() + "': is a directory"), std::string::npos) << out;
+  const fs::path ro = dir() / "readonly";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() != 0) { // root may create files in a read-only directory
+    EXPECT_EQ(run(kRun + "--save " + (ro / "game.sav").string(), &out), 2);
+    EXPECT_NE(out.find("--save '" + (ro / "game.sav").string() + "': cannot create files in"), std::string::npos)
+        << out;
+  }
+  fs::permissions(ro, fs::perms::owner_all);
+  const std::string same = (dir() / "same.sav").string();
+  EXPECT_EQ(run(kRun + "--save " + same + " --screenshot " + same, &out), 2);
+  EXPECT_NE(out.find("--screenshot and --save name the same file"), std::string::npos) << out;
+  const std::string script = (dir() / "save_input.txt").string();
+  std::ofstream(script) << "0 key W down\n";
+  EXPECT_EQ(run(kRun + "--script " + script + " --save " + script, &out), 2);
+  EXPECT_NE(out.find("--save '" + script + "' is the input of --script"), std::string::npos) << out;
+  // A --load file is an input of the other outputs, but --save may write it back (atomic rename).
+  const std::string loaded = (dir() / "loaded.sav").string();
+  std::ofstream(loaded) << "not read: the check refuses first";
+  EXPECT_EQ(run(kRun + "--load " + loaded + " --screenshot " + loaded, &out), 2);
+  EXPECT_NE(out.find("--screenshot '" + loaded + "' is the input of --load"), std::string::npos) << out;
+}
+
+TEST(OutputPaths, SaveMayWriteBackItsOwnLoadFile) {
+  const std::string game = "XDG_DATA_HOME=" + (dir() / "xdg").string() + " " + tt::terranautBinary() +
+                           " --headless --backend egl --size 32x32 --noclouds --grid 32 --frames 1 ";
+  const fs::path file = dir() / "inplace.tnsave";
+  fs::remove(file);
+  std::string out;
+  ASSERT_EQ(tt::runCommand(game + "--save " + file.string(), &out), 0) << out;
+  struct stat before {};
+  ASSERT_EQ(::stat(file.c_str(), &before), 0);
+  ASSERT_EQ(tt::runCommand(game + "--load " + file.string() + " --save " + file.string(), &out), 0) << out;
+  struct stat after {};
+  ASSERT_EQ(::stat(file.c_str(), &after), 0);
+  EXPECT_NE(after.st_ino, before.st_ino) << "the save renames a new file into place";
+  EXPECT_EQ(tt::runCommand(game + "--load " + file.string(), &out), 0) << "the rewritten save loads: " << out;
 }
 
 TEST(OutputPaths, StdoutWriteErrorsAreDetected) {
