@@ -59,3 +59,10 @@ add_test(NAME playtest_check_fails COMMAND playtest --seeds 1 --quick --session 
 set_tests_properties(playtest_check_fails PROPERTIES TIMEOUT 120 LABELS game
   PASS_REGULAR_EXPRESSION "seed 1: zoom camera [0-9.]+ from the head \\(want >= 3")
 # --- end game feel block -----------------------------------------------------------------------------
+
+# The driver table of the real scenes (tools/smoke-scenes) on egl: every CLI-rendered golden scene
+# (game presets, each --view, the view-model clips, the pattern) against tests/golden/.
+add_test(NAME smoke_scenes_egl
+         COMMAND ${CMAKE_SOURCE_DIR}/tools/smoke-scenes --backends egl --bin $<TARGET_FILE:terranaut>
+                 --imgdiff $<TARGET_FILE:imgdiff>)
+set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools)

@@ -46,7 +46,8 @@ void main() {
   else if (uDebugView == kCascades) {
     int ci = cascadeIndex(viewDist);
     c = !geometry ? vec3(0.0) : (ci < 4 ? kCascadeColors[ci] : kNoCascade);
-  } else if (uDebugView == kSky) c = uHasSky != 0 ? texelFetch(uSky, p, 0).rgb : uSkyColor;
+  } else if (uDebugView == kSky) // the sky pass's pixels (x the lit view's exposure), geometry black
+    c = uHasSky != 0 ? (geometry ? vec3(0.0) : texelFetch(uSky, p, 0).rgb * uLitExposure) : uSkyColor;
   else if (uDebugView == kLit) c = texelFetch(uHdr, p, 0).rgb * uLitExposure;
   else if (uDebugView == kAo) c = vec3(texture(uAo, uv).r);
   else if (uDebugView == kMotion) {

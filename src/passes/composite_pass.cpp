@@ -73,7 +73,7 @@ rg::TextureHandle CompositePass::addDebugView(rg::RenderGraph& graph, DebugView 
         glBindSampler(4, linearSampler_.id());
         glBindSampler(5, shadowSampler_.id());
         glUniform1i(debug_.uniform("uDebugView"), static_cast<int>(view));
-        glUniform1i(debug_.uniform("uHasSky"), 0);
+        glUniform1i(debug_.uniform("uHasSky"), params.hasSky ? 1 : 0);
         glUniform3f(debug_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
         glUniform1f(debug_.uniform("uLitExposure"), params.litExposure);
         glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);

@@ -14,6 +14,7 @@ public:
   struct Params {
     glm::vec3 skyColor{0.0f}; // debug views: the sky where no sky pass ran
     float litExposure = 1.0f; // --view lit: HDR x this
+    bool hasSky = false;      // a sky pass wrote the HDR's depth == 0 pixels: --view sky shows them
   };
   // Final: frame.hdr x frame.exposure, tonemapped; other views: the intermediate they name. Writes
   // `output` (imported, RGBA8) and returns its new version.

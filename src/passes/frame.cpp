@@ -49,7 +49,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.hdr = hdr;
 
   f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),
-                            {options_.skyColor, options_.litViewExposure});
+                            {options_.skyColor, options_.litViewExposure, sky_ != nullptr});
   g.present(f.output); // the app blits, samples (HUD) or reads it next
   return f;
 }

@@ -7,7 +7,7 @@ set -u
 src=${1:?usage: tools/gpu/all.sh SOURCE_DIR}
 final=${OUT:-/tmp}
 work=$(mktemp -d)
-for s in tools/gpu/bench.sh tools/gpu/*-bench.sh tools/gpu/*-cost.sh; do
+for s in tools/gpu/bench.sh tools/gpu/smoke-table.sh tools/gpu/*-bench.sh tools/gpu/*-cost.sh; do
   [[ -x $s ]] || continue
   name=$(basename "$s" .sh)
   mkdir -p "$work/$name"
