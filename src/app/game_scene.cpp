@@ -50,9 +50,10 @@ GameScene::GameScene(const SceneContext& ctx)
       shaders_(ctx.shaders), software_(ctx.caps.software), quality_(presetFor(ctx)) {
   startSaves(ctx.windowed); // --load first: a bad file fails before any GL work
   passes::RendererOptions ro;
-  // Shadow texels should roughly match screen texels; llvmpipe pays for every one of them.
+  // Shadow texels should roughly match the rendered (render-scaled) texels; llvmpipe pays for each.
+  const float renderScale = ctx.options.renderScale.value_or(quality_.renderScale);
   int shadowRes = 512;
-  while (shadowRes < 2 * size_.y && shadowRes < 2048) shadowRes *= 2;
+  while (shadowRes < 2.0f * renderScale * static_cast<float>(size_.y) && shadowRes < 2048) shadowRes *= 2;
   ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
   ro.cascades.count = quality_.shadowCascades;
   ro.shadowPcfSide = quality_.shadowPcfSide;
@@ -73,7 +74,7 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.bloom = quality_.bloom;
   ro.atmosphereQuality = quality_.atmosphere;
   ro.skyQuality = quality_.sky;
-  ro.renderScale = ctx.options.renderScale.value_or(quality_.renderScale);
+  ro.renderScale = renderScale;
   ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
     if (ctx.progress) ctx.progress(p, label);
