@@ -5,7 +5,7 @@
 
 #include <array>
 #include <charconv>
-#include <cmath>
+#include <limits>
 #include <utility>
 
 namespace terranaut::app {
@@ -99,10 +99,18 @@ std::string parseScreenshotEvery(Options& o, std::string_view v) {
   return nonEmpty(o.screenshotDir, v.substr(sep + 1));
 }
 
+// The whole token is a number in [lo, hi] (NaN and infinities are outside every range).
+bool parseFloatIn(std::string_view s, float& out, float lo, float hi) {
+  float v = 0.0f;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= lo && v <= hi)) return false;
+  out = v;
+  return true;
+}
+
 std::string parseTime(Options& o, std::string_view s) {
   float t = 0.0f;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), t);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(t) || t < 0.0f)
+  if (!parseFloatIn(s, t, 0.0f, std::numeric_limits<float>::max()))
     return "expected a non-negative number of seconds, got " + io::quoteToken(s);
   o.time = t;
   return {};
@@ -110,9 +118,7 @@ std::string parseTime(Options& o, std::string_view s) {
 
 std::string parseRenderScale(Options& o, std::string_view s) {
   float v = 0.0f;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= 0.25f && v <= 1.0f))
-    return "expected a scale from 0.25 to 1, got " + io::quoteToken(s);
+  if (!parseFloatIn(s, v, 0.25f, 1.0f)) return "expected a scale from 0.25 to 1, got " + io::quoteToken(s);
   o.renderScale = v;
   return {};
 }
