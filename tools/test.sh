@@ -4,6 +4,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup-deps.sh"
+# Formatting first: a file clang-format would change fails the run in seconds (tools/check-format.sh).
+"$root/tools/check-format.sh"
 if command -v npm >/dev/null 2>&1 && [[ -f "$root/tools/gltf-validate/package-lock.json" ]]; then
   (cd "$root/tools/gltf-validate" && npm ci --silent --no-audit --no-fund >/dev/null 2>&1) ||
     echo "test.sh: npm ci for gltf-validator failed; the validator test will report it" >&2

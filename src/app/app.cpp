@@ -6,14 +6,14 @@
 #include "app/fixed_timestep.h"
 #include "app/flag_rules.h"
 #include "app/glfw_input.h"
-#include "app/splash_screen.h"
 #include "app/image_io.h"
-#include "app/progress_line.h"
-#include "app/startup_profile.h"
 #include "app/options.h"
 #include "app/output_check.h"
+#include "app/progress_line.h"
 #include "app/scene_factory.h"
 #include "app/session_tools.h"
+#include "app/splash_screen.h"
+#include "app/startup_profile.h"
 #include "gl/caps.h"
 #include "gl/debug_output.h"
 #include "gl/object_label.h"
@@ -21,20 +21,20 @@
 #include "gl/program.h"
 #include "gl/program_cache.h"
 #include "gl/readback.h"
+#include "io/atomic_write.h"
 #include "passes/quality.h"
 #include "planet/planet_density.h"
 #include "platform/gl_context.h"
 #include "platform/input_script.h"
-#include "io/atomic_write.h"
 
 #include <GLFW/glfw3.h>
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
-#include <new>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <unistd.h>
 
@@ -46,10 +46,14 @@ constexpr int kExitOk = 0, kExitUsage = 2, kExitAsset = 3, kExitGl = 4;
 
 platform::Backend toPlatform(Backend b) {
   switch (b) {
-  case Backend::Glfw: return platform::Backend::Glfw;
-  case Backend::Egl: return platform::Backend::Egl;
-  case Backend::OSMesa: return platform::Backend::OSMesa;
-  case Backend::Auto: break;
+  case Backend::Glfw:
+    return platform::Backend::Glfw;
+  case Backend::Egl:
+    return platform::Backend::Egl;
+  case Backend::OSMesa:
+    return platform::Backend::OSMesa;
+  case Backend::Auto:
+    break;
   }
   return platform::Backend::Auto;
 }
@@ -65,7 +69,8 @@ struct RunContext {
 long residentKb() {
   long pages = 0, resident = 0;
   if (FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
+      resident = 0;
     std::fclose(f);
   }
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
@@ -115,12 +120,14 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
     std::fprintf(stderr, "terranaut: %s\n", err.c_str());
     return kExitAsset;
   }
-  if (rc.opt.bench) std::cout << rc.startup.json().dump() << "\n" << scene.benchReport(frames) << std::flush;
+  if (rc.opt.bench)
+    std::cout << rc.startup.json().dump() << "\n" << scene.benchReport(frames) << std::flush;
   if (!rc.opt.dumpState.empty()) {
     nlohmann::json j;
     baseState(rc, frames, j);
     scene.dumpState(j);
-    if (!writeFileAtomic(rc.opt.dumpState, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", &err)) {
+    if (!writeFileAtomic(rc.opt.dumpState,
+                         j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", &err)) {
       std::fprintf(stderr, "terranaut: %s\n", err.c_str());
       return kExitAsset;
     }
@@ -130,13 +137,15 @@ int writeOutputs(const RunContext& rc, Scene& scene, long frames, glm::ivec2 siz
     return kExitAsset;
   }
   if (gl::debugErrorCount() > 0)
-    std::fprintf(stderr, "terranaut: %d GL debug error(s), last: %s\n", gl::debugErrorCount(), gl::lastDebugError().c_str());
+    std::fprintf(stderr, "terranaut: %d GL debug error(s), last: %s\n", gl::debugErrorCount(),
+                 gl::lastDebugError().c_str());
   return kExitOk;
 }
 
-int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, glm::ivec2 size,
-                SessionTools& tools) {
-  const long frames = static_cast<long>(rc.opt.frames.value_or(tools.defaultFrames().value_or(rc.opt.bench ? 120 : 1)));
+int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script,
+                glm::ivec2 size, SessionTools& tools) {
+  const long frames =
+      static_cast<long>(rc.opt.frames.value_or(tools.defaultFrames().value_or(rc.opt.bench ? 120 : 1)));
   platform::InputState input;
   input.cursorCaptured = true; // scripted mouse deltas always steer the camera
   std::string trace;
@@ -146,18 +155,21 @@ int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   rc.startup.mark("first frame");
   tools.startClock();
   for (long f = 0; f < frames; ++f) {
-    if (script) script->apply(static_cast<std::uint64_t>(f), input);
+    if (script)
+      script->apply(static_cast<std::uint64_t>(f), input);
     tools.beforeStep(static_cast<std::uint64_t>(f), input, true, scene);
     scene.step(input, FixedTimestep::kDt);
     input.endFrame();
     scene.render(size);
     scene.drawHud(0.0);
-    if (f == 0) rc.startup.finish();
+    if (f == 0)
+      rc.startup.finish();
     if (!tools.afterFrame(static_cast<std::uint64_t>(f + 1), scene, size, err)) {
       std::fprintf(stderr, "terranaut: %s\n", err.c_str());
       return kExitAsset;
     }
-    if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(f), scene);
+    if (!rc.opt.trace.empty())
+      appendTrace(trace, static_cast<long>(f), scene);
     progress.update(f + 1);
   }
   glFinish();
@@ -171,7 +183,8 @@ int runHeadless(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   return writeOutputs(rc, scene, frames, size, trace);
 }
 
-int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script, SessionTools& tools) {
+int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::ScriptPlayer>& script,
+                SessionTools& tools) {
   GLFWwindow* win = rc.ctx.window();
   platform::InputState input;
   const std::optional<std::uint64_t> frameLimit = rc.opt.frames ? rc.opt.frames : tools.defaultFrames();
@@ -179,7 +192,8 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
   GlfwInput glfwInput(win, input);
   // A replayed script steers the camera and sculpts from its first event, as in headless runs,
   // instead of its first click only capturing the cursor.
-  if (script) glfwInput.capture();
+  if (script)
+    glfwInput.capture();
   gl::Framebuffer readFbo("present.read");
   FixedTimestep clock;
   double last = glfwGetTime();
@@ -204,27 +218,33 @@ int runWindowed(const RunContext& rc, Scene& scene, std::optional<platform::Scri
     int steps = script ? 1 : clock.advance(now - last);
     last = now;
     for (int i = 0; i < steps; ++i) {
-      if (script) script->apply(frame, input);
+      if (script)
+        script->apply(frame, input);
       tools.beforeStep(frame, input, input.cursorCaptured, scene);
       scene.step(input, FixedTimestep::kDt);
       input.endFrame();
       ++frame;
     }
-    if (size.x <= 0 || size.y <= 0) continue; // minimised
+    if (size.x <= 0 || size.y <= 0)
+      continue; // minimised
     scene.render(size);
     scene.drawHud(lastMs);
     readFbo.attachColor(0, scene.outputTexture());
-    glBlitNamedFramebuffer(readFbo.id(), 0, 0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitNamedFramebuffer(readFbo.id(), 0, 0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT,
+                           GL_NEAREST);
     lastMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     rc.ctx.swapBuffers();
-    if (rendered == 0) rc.startup.finish();
+    if (rendered == 0)
+      rc.startup.finish();
     ++rendered;
     if (!tools.afterFrame(frame, scene, size, err)) {
       std::fprintf(stderr, "terranaut: %s\n", err.c_str());
       return kExitAsset;
     }
-    if (!rc.opt.trace.empty()) appendTrace(trace, static_cast<long>(frame), scene);
-    if (frameLimit && frame >= *frameLimit) break;
+    if (!rc.opt.trace.empty())
+      appendTrace(trace, static_cast<long>(frame), scene);
+    if (frameLimit && frame >= *frameLimit)
+      break;
   }
   if (!tools.finish(frame, scene, err)) {
     std::fprintf(stderr, "terranaut: %s\n", err.c_str());
@@ -303,13 +323,15 @@ static int runAppUnchecked(int argc, const char* const* argv) {
     std::cout << gl::capsToJson(rc.caps, rc.backend) << "\n";
     return kExitOk;
   }
-  if (!opt.noDebug) gl::installDebugOutput();
-  std::fprintf(stderr, "terranaut: %s backend (%s), GL %d.%d core, %s\n", rc.backend.c_str(), ctx->detail().c_str(),
-               rc.caps.major, rc.caps.minor, rc.caps.renderer.c_str());
+  if (!opt.noDebug)
+    gl::installDebugOutput();
+  std::fprintf(stderr, "terranaut: %s backend (%s), GL %d.%d core, %s\n", rc.backend.c_str(),
+               ctx->detail().c_str(), rc.caps.major, rc.caps.minor, rc.caps.renderer.c_str());
 
   const bool windowed = ctx->hasWindow() && !opt.headless;
   glm::ivec2 size = windowed ? ctx->framebufferSize() : req.size;
-  if (opt.bench && !opt.size) size = {640, 360};
+  if (opt.bench && !opt.size)
+    size = {640, 360};
   startup.setExact(opt.bench);
   // Program binaries from the last start (gl/program_cache.h); the directory is made on first store.
   gl::ProgramCache programCache(gl::ProgramCache::defaultDirectory());
@@ -318,10 +340,12 @@ static int runAppUnchecked(int argc, const char* const* argv) {
   try {
     SceneContext sc{opt, *shaders, rc.caps, rc.backend, size, windowed};
     std::unique_ptr<SplashScreen> splash;
-    if (windowed) splash = std::make_unique<SplashScreen>(*ctx, size);
+    if (windowed)
+      splash = std::make_unique<SplashScreen>(*ctx, size);
     sc.progress = [&splash, &startup](float p, const char* label) {
       startup.mark(label);
-      if (splash) splash->show(p, label);
+      if (splash)
+        splash->show(p, label);
     };
     sc.progress(0.05f, "Generating the planet");
     gl::ProgramBatch batch; // statuses checked together: the driver may compile them in parallel
@@ -349,13 +373,15 @@ static int runAppUnchecked(int argc, const char* const* argv) {
     return kExitAsset;
   }
   if (!windowed && !opt.headless && opt.screenshot.empty() && !opt.bench && opt.timedemo.empty()) {
-    std::fprintf(stderr, "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
+    std::fprintf(stderr,
+                 "terranaut: no display; rendering headless (use --screenshot FILE to choose the image)\n");
   }
   std::optional<passes::Quality> quality;
-  if (opt.quality) quality = static_cast<passes::Quality>(static_cast<int>(*opt.quality)); // static_assert: game_scene.cpp
+  if (opt.quality)
+    quality = static_cast<passes::Quality>(static_cast<int>(*opt.quality)); // static_assert: game_scene.cpp
   SessionTools tools(opt, size, planet::resolveGrid(opt.grid, rc.caps.software),
-                     std::string(passes::qualityName(passes::defaultQuality(quality, rc.caps.software))), rc.backend,
-                     rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
+                     std::string(passes::qualityName(passes::defaultQuality(quality, rc.caps.software))),
+                     rc.backend, rc.caps.renderer, rc.caps.software ? "finish-cpu" : "gpu-queries");
   tools.setReplay(replay ? &*replay : nullptr);
   int rcode = kExitOk;
   try {
@@ -376,9 +402,12 @@ int runApp(int argc, const char* const* argv) {
   std::cout.flush(); // the first failing write sets errno (ENOSPC for /dev/full)
   const int coutErrno = errno;
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
-    if (coutErrno) errno = coutErrno;
-    std::fprintf(stderr, "terranaut: cannot write to standard output: %s\n", errno ? std::strerror(errno) : "write error");
-    if (code == kExitOk) code = kExitAsset;
+    if (coutErrno)
+      errno = coutErrno;
+    std::fprintf(stderr, "terranaut: cannot write to standard output: %s\n",
+                 errno ? std::strerror(errno) : "write error");
+    if (code == kExitOk)
+      code = kExitAsset;
   }
   return code;
 }

@@ -19,7 +19,7 @@ nlohmann::json benchReport(const render_graph::PassStatsTable& stats, const Benc
     const auto s = stats.summary(name);
     nlohmann::json p = {{"cpu_ms_median", s.cpu.medianMs}, {"cpu_ms_p95", s.cpu.p95Ms},
                         {"gpu_ms_median", s.gpu.medianMs}, {"gpu_ms_p95", s.gpu.p95Ms},
-                        {"samples", s.cpu.samples}, {"gpu_samples", s.gpu.samples}};
+                        {"samples", s.cpu.samples},        {"gpu_samples", s.gpu.samples}};
     if (name == render_graph::GraphRuntime::kFrameStatsName)
       j["frame"] = p;
     else

@@ -33,19 +33,22 @@
 
 namespace terranaut::app {
 namespace {
-passes::DebugView toPasses(DebugView v) { return static_cast<passes::DebugView>(static_cast<int>(v)); }
+passes::DebugView toPasses(DebugView v) {
+  return static_cast<passes::DebugView>(static_cast<int>(v));
+}
 static_assert(static_cast<int>(QualityLevel::High) == static_cast<int>(passes::Quality::High));
 passes::QualitySettings presetFor(const SceneContext& ctx) {
   std::optional<passes::Quality> q;
-  if (ctx.options.quality) q = static_cast<passes::Quality>(static_cast<int>(*ctx.options.quality));
+  if (ctx.options.quality)
+    q = static_cast<passes::Quality>(static_cast<int>(*ctx.options.quality));
   return passes::qualitySettings(passes::defaultQuality(q, ctx.caps.software));
 }
 static_assert(static_cast<int>(DebugView::Motion) == static_cast<int>(passes::DebugView::Motion));
 } // namespace
 
 GameScene::GameScene(const SceneContext& ctx)
-    : options_(ctx.options),
-      sim_(game::SimOptions{planet::resolveGrid(ctx.options.grid, ctx.caps.software), ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
+    : options_(ctx.options), sim_(game::SimOptions{planet::resolveGrid(ctx.options.grid, ctx.caps.software),
+                                                   ctx.options.seed, ctx.options.noExposure, !ctx.windowed}),
       size_(ctx.size), windowed_(ctx.windowed), backend_(ctx.backend), rendererName_(ctx.caps.renderer),
       shaders_(ctx.shaders), software_(ctx.caps.software), quality_(presetFor(ctx)) {
   startSaves(ctx.windowed); // --load first: a bad file fails before any GL work
@@ -53,15 +56,16 @@ GameScene::GameScene(const SceneContext& ctx)
   // Shadow texels should roughly match the rendered (render-scaled) texels; llvmpipe pays for each.
   const float renderScale = ctx.options.renderScale.value_or(quality_.renderScale);
   int shadowRes = 512;
-  while (shadowRes < 2.0f * renderScale * static_cast<float>(size_.y) && shadowRes < 2048) shadowRes *= 2;
+  while (shadowRes < 2.0f * renderScale * static_cast<float>(size_.y) && shadowRes < 2048)
+    shadowRes *= 2;
   ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
   ro.cascades.count = quality_.shadowCascades;
   ro.shadowPcfSide = quality_.shadowPcfSide;
   // llvmpipe's timer queries are garbage: time with glFinish there, and only when benchmarking.
-  ro.timing = !software_            ? render_graph::TimingMode::GpuQueries
+  ro.timing = !software_ ? render_graph::TimingMode::GpuQueries
               : ctx.options.bench || !ctx.options.timedemo.empty() || ctx.options.hudProfiler
                   ? render_graph::TimingMode::FinishCpu
-                                  : render_graph::TimingMode::Off;
+                  : render_graph::TimingMode::Off;
   ro.jitter = !ctx.options.noTaa; // TAA resolves the sub-pixel jitter
   ro.features = {.sky = true, .gtao = quality_.gtao, .clouds = true, .taa = true, .bloom = true};
   ro.planetRadius = planet::kPlanetRadius;
@@ -77,7 +81,8 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.renderScale = renderScale;
   ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
-    if (ctx.progress) ctx.progress(p, label);
+    if (ctx.progress)
+      ctx.progress(p, label);
   };
   progress(0.3f, "Loading the astronaut");
   planet_ = std::make_unique<planet::PlanetGpu>(ctx.shaders, sim_.density().size());
@@ -100,10 +105,12 @@ GameScene::~GameScene() = default;
 // The player model: --astronaut FILE or the generated asset; on any load error one line names the
 // file and the problem, and the built-in fallback figure plays instead.
 void GameScene::loadAstronaut(const gl::ShaderLoader& shaders) {
-  const std::string path =
-      options_.astronaut.empty() ? std::string(TERRANAUT_SOURCE_DIR "/assets/astronaut.glb") : options_.astronaut;
+  const std::string path = options_.astronaut.empty()
+                               ? std::string(TERRANAUT_SOURCE_DIR "/assets/astronaut.glb")
+                               : options_.astronaut;
   astronaut::LoadOptions lo;
-  if (options_.astronautFix == AstronautFix::Fbx2Gltf) lo.armatureFix = astronaut::ArmatureFix::Fbx2Gltf;
+  if (options_.astronautFix == AstronautFix::Fbx2Gltf)
+    lo.armatureFix = astronaut::ArmatureFix::Fbx2Gltf;
   std::string err;
   auto m = astronaut::tryLoadModel(path, lo, &err);
   if (!m) {
@@ -120,19 +127,24 @@ void GameScene::startSaves(bool windowed) {
   const std::filesystem::path dir =
       options_.dataDir.empty() ? defaultDataDirectory() : std::filesystem::path(options_.dataDir);
   saves_ = std::make_unique<SaveSlots>(dir, options_.autosave.value_or(windowed), sim_.changeCount());
-  if (options_.load.empty()) return;
+  if (options_.load.empty())
+    return;
   const SaveOutcome o = loadGameFile(sim_, options_.load);
-  if (!o.ok) throw std::runtime_error(o.message);
+  if (!o.ok)
+    throw std::runtime_error(o.message);
   saves_->noteLoad(o, options_.load, sim_.changeCount());
 }
 
 void GameScene::step(const platform::InputState& input, double dt) {
-  if (input.pressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
-  if (windowed_ && input.pressed(GLFW_KEY_F3)) setProfiler(!profiler_); // headless: --hud-profiler only
+  if (input.pressed(GLFW_KEY_F1))
+    showHelp_ = !showHelp_;
+  if (windowed_ && input.pressed(GLFW_KEY_F3))
+    setProfiler(!profiler_); // headless: --hud-profiler only
   sim_.step(input, static_cast<float>(dt));
   saves_->step(sim_, input, dt);
   const game::Gait& g = sim_.controller().gait();
-  animation_->update(astronaut::GaitInput{g.grounded, g.jumping, g.groundSpeed, g.running}, static_cast<float>(dt));
+  animation_->update(astronaut::GaitInput{g.grounded, g.jumping, g.groundSpeed, g.running},
+                     static_cast<float>(dt));
   bakePending_ = bakePending_ || sim_.bakeThisFrame();
   simTime_ += dt;
   dtSinceRender_ += dt;
@@ -164,16 +176,19 @@ passes::FrameInputs GameScene::frameInputs() const {
 }
 
 void GameScene::render(glm::ivec2 size) {
-  if (size != size_ && size.x > 0 && size.y > 0) onFramebufferResize(size);
+  if (size != size_ && size.x > 0 && size.y > 0)
+    onFramebufferResize(size);
   if (sim_.regenerations() != regenerationsSeen_) { // R: a new planet is a camera cut for TAA
     regenerationsSeen_ = sim_.regenerations();
     renderer_->taa()->reset();
   }
   planet_->sync(sim_.density());
   const auto& st = sim_.controller().state();
-  const glm::mat4 model = glm::translate(glm::mat4(1.0f), st.position) * glm::mat4_cast(sim_.controller().orientation());
+  const glm::mat4 model =
+      glm::translate(glm::mat4(1.0f), st.position) * glm::mat4_cast(sim_.controller().orientation());
   astronautGpu_->setPose(animation_->pose(), model);
-  astronautGpu_->setOpacity(1.0f - sim_.camera().astronautFade()); // dithered out when the camera is forced close
+  astronautGpu_->setOpacity(1.0f -
+                            sim_.camera().astronautFade()); // dithered out when the camera is forced close
   renderer_->render(frameInputs());
   bakePending_ = false;
   dtSinceRender_ = 0.0;
@@ -181,7 +196,8 @@ void GameScene::render(glm::ivec2 size) {
 }
 
 void GameScene::drawHud(double frameMs) {
-  if (options_.noHud) return;
+  if (options_.noHud)
+    return;
   HudData d;
   d.fps = windowed_ && frameMs > 0.0 ? static_cast<float>(1000.0 / frameMs) : NAN;
   d.frameMs = windowed_ ? static_cast<float>(frameMs) : NAN;
@@ -200,24 +216,28 @@ void GameScene::drawHud(double frameMs) {
   d.qualityLines = passes::describeQuality(quality_);
   d.showHelp = showHelp_;
   d.brushKind = std::string(game::brushKindName(sim_.brush().kind()));
-  if (sim_.brush().kind() == game::BrushKind::Stamp) d.brushKind += " " + std::string(game::stampShapeName(sim_.brush().shape()));
+  if (sim_.brush().kind() == game::BrushKind::Stamp)
+    d.brushKind += " " + std::string(game::stampShapeName(sim_.brush().shape()));
   d.undoDepth = sim_.undoHistory().undoDepth();
   d.redoDepth = sim_.undoHistory().redoDepth();
   d.notice = saves_->notice();
   d.noticeError = saves_->noticeIsError();
   d.recording = windowed_ && status_.recording; // headless images stay free of app state
-  if (windowed_) d.message = status_.message;
+  if (windowed_)
+    d.message = status_.message;
   using Ms = std::chrono::duration<double, std::milli>;
   const double now = Ms(std::chrono::steady_clock::now().time_since_epoch()).count();
   if (profiler_) {
     const double cpuFrame = windowed_ ? frameMs : (lastHudWall_ > 0.0 ? now - lastHudWall_ : 0.0);
-    d.profiler = buildProfiler(renderer_->stats(), software_ ? "finish-cpu" : "gpu-queries", cpuFrame, hudMs_);
+    d.profiler =
+        buildProfiler(renderer_->stats(), software_ ? "finish-cpu" : "gpu-queries", cpuFrame, hudMs_);
   }
   lastHudWall_ = now;
   const auto t0 = std::chrono::steady_clock::now();
   hud_->render(d, renderer_->outputTexture(), size_);
   if (profiler_) {
-    if (software_) glFinish(); // finish-cpu, like the passes it sits beside
+    if (software_)
+      glFinish(); // finish-cpu, like the passes it sits beside
     hudMs_ = Ms(std::chrono::steady_clock::now() - t0).count();
   }
 }
@@ -229,11 +249,17 @@ void GameScene::setProfiler(bool on) {
     renderer_->setTimingMode(on ? render_graph::TimingMode::FinishCpu : render_graph::TimingMode::Off);
 }
 
-std::string GameScene::stateHash() const { return game::hashHex(game::stateHash(sim_)); }
+std::string GameScene::stateHash() const {
+  return game::hashHex(game::stateHash(sim_));
+}
 
-const render_graph::PassStatsTable* GameScene::passStats() const { return &renderer_->stats(); }
+const render_graph::PassStatsTable* GameScene::passStats() const {
+  return &renderer_->stats();
+}
 
-unsigned GameScene::outputTexture() const { return renderer_->outputTexture(); }
+unsigned GameScene::outputTexture() const {
+  return renderer_->outputTexture();
+}
 
 void GameScene::onFramebufferResize(glm::ivec2 size) {
   size_ = size;
@@ -249,9 +275,12 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["sky_view_lut_builds"] = renderer_->atmosphere()->skyViewBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
   j["terrain_mesh_bytes"] = planet_->meshBytes();
-  if (!planet_->poolError().empty()) j["terrain_pool_error"] = planet_->poolError();
+  if (!planet_->poolError().empty())
+    j["terrain_pool_error"] = planet_->poolError();
   const glm::vec3 o = sim_.density().origin();
-  j["density"] = {{"sample0_world", {o.x, o.y, o.z}}, {"cell_size", sim_.density().cellSize()}, {"n", sim_.density().size()},
+  j["density"] = {{"sample0_world", {o.x, o.y, o.z}},
+                  {"cell_size", sim_.density().cellSize()},
+                  {"n", sim_.density().size()},
                   {"xxh64", game::checksumHex(game::densityChecksum(sim_.density().data()))}};
   j["state_hash"] = stateHash(); // what a recording's '# end:' line holds
   j["animation"] = {{"state", astronaut::gaitStateName(animation_->state())},
@@ -260,13 +289,17 @@ void GameScene::dumpState(nlohmann::json& j) const {
 }
 
 bool GameScene::writeExports(std::string& error) {
-  if (!saves_->onExit(sim_, options_.save, error)) return false;
-  if (!options_.exportMesh.empty() && !planet::writePly(options_.exportMesh, planet_->readMesh(), &error)) return false;
-  if (!options_.exportDensity.empty() && !planet::writeNpy(options_.exportDensity, sim_.density(), &error)) return false;
+  if (!saves_->onExit(sim_, options_.save, error))
+    return false;
+  if (!options_.exportMesh.empty() && !planet::writePly(options_.exportMesh, planet_->readMesh(), &error))
+    return false;
+  if (!options_.exportDensity.empty() && !planet::writeNpy(options_.exportDensity, sim_.density(), &error))
+    return false;
   if (!options_.dumpGraph.empty()) {
     std::ostringstream dot;
     renderer_->dumpGraph(dot);
-    if (!writeFileAtomic(options_.dumpGraph, dot.str(), &error)) return false;
+    if (!writeFileAtomic(options_.dumpGraph, dot.str(), &error))
+      return false;
   }
   return true;
 }
@@ -275,8 +308,14 @@ std::string GameScene::benchReport(long frames) {
   std::string out;
   // Planet march, edit-to-remesh and mesh memory per grid size (timer query on GPUs, glFinish on llvmpipe).
   out += planet::planetBenchLines(shaders_, options_.seed, software_);
-  BenchInfo info{backend_, rendererName_, software_ ? "finish-cpu" : "gpu-queries", size_.x, size_.y, frames,
-                 renderer_->triangleCount(), planet_->marchCount()};
+  BenchInfo info{backend_,
+                 rendererName_,
+                 software_ ? "finish-cpu" : "gpu-queries",
+                 size_.x,
+                 size_.y,
+                 frames,
+                 renderer_->triangleCount(),
+                 planet_->marchCount()};
   out += app::benchReport(renderer_->stats(), info).dump() + "\n";
   return out;
 }

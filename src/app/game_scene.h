@@ -68,7 +68,7 @@ private:
   std::string backend_, rendererName_;
   const gl::ShaderLoader& shaders_;
   bool software_ = false;
-  bool bakePending_ = true;  // OR of the sun gate over the steps since the last render
+  bool bakePending_ = true; // OR of the sun gate over the steps since the last render
   double simTime_ = 0.0;
   double dtSinceRender_ = 0.0;
   std::uint64_t frames_ = 0;

@@ -14,7 +14,7 @@ class GlfwInput {
 public:
   GlfwInput(GLFWwindow* window, platform::InputState& state);
   bool consumeResize(glm::ivec2& size); // true once after each framebuffer resize
-  void capture();                        // as the first click does: hide the cursor, mouse steers
+  void capture();                       // as the first click does: hide the cursor, mouse steers
 
 private:
   static void onKey(GLFWwindow*, int key, int scancode, int action, int mods);

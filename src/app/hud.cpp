@@ -24,7 +24,9 @@ constexpr float kTitleFontPx = 39.0f; // 3x ProggyClean's native 13 px, so the g
 // context) may coexist, and ImGui's context is a global.
 class ScopedContext {
 public:
-  explicit ScopedContext(ImGuiContext* c) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(c); }
+  explicit ScopedContext(ImGuiContext* c) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(c);
+  }
   ~ScopedContext() { ImGui::SetCurrentContext(previous_); }
   ScopedContext(const ScopedContext&) = delete;
   ScopedContext& operator=(const ScopedContext&) = delete;
@@ -57,24 +59,28 @@ Hud::Hud(GLFWwindow* windowOrNull) : window_(windowOrNull), fbo_("hud.fbo") {
 
   const bool platformOk = !window_ || ImGui_ImplGlfw_InitForOpenGL(window_, /*install_callbacks=*/false);
   if (!platformOk || !ImGui_ImplOpenGL3_Init("#version 410 core")) {
-    if (platformOk && window_) ImGui_ImplGlfw_Shutdown();
+    if (platformOk && window_)
+      ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext(context_);
     ImGui::SetCurrentContext(previous);
     throw std::runtime_error(platformOk ? "hud: ImGui OpenGL3 backend failed to initialise"
                                         : "hud: ImGui GLFW backend failed to initialise");
   }
   fbo_.setDrawBuffers({GL_COLOR_ATTACHMENT0});
-  if (window_) hud_input::setTargetContext(context_);
+  if (window_)
+    hud_input::setTargetContext(context_);
   // The caller's context (if any) is put back; render() makes ours current for its duration.
   ImGui::SetCurrentContext(previous);
 }
 
 Hud::~Hud() {
-  if (window_) hud_input::setTargetContext(nullptr);
+  if (window_)
+    hud_input::setTargetContext(nullptr);
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(context_);
   ImGui_ImplOpenGL3_Shutdown();
-  if (window_) ImGui_ImplGlfw_Shutdown();
+  if (window_)
+    ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(context_);
   ImGui::SetCurrentContext(previous == context_ ? nullptr : previous);
 }
@@ -91,7 +97,8 @@ void Hud::newFrame(glm::ivec2 size, bool pollPlatform) {
     if (captured || ww <= 0 || wh <= 0) {
       // A captured cursor steers the camera; it must not hover or click HUD widgets.
       io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-      for (bool& down : io.MouseDown) down = false;
+      for (bool& down : io.MouseDown)
+        down = false;
       io.MouseWheel = io.MouseWheelH = 0.0f;
     } else if (io.MousePos.x > -FLT_MAX) {
       io.MousePos.x *= static_cast<float>(size.x) / static_cast<float>(ww);
@@ -105,7 +112,8 @@ void Hud::newFrame(glm::ivec2 size, bool pollPlatform) {
 }
 
 void Hud::render(const HudData& data, GLuint targetRgba8Texture, glm::ivec2 size) {
-  if (size.x <= 0 || size.y <= 0 || targetRgba8Texture == 0) return;
+  if (size.x <= 0 || size.y <= 0 || targetRgba8Texture == 0)
+    return;
   ScopedContext scope(context_);
   gl::ScopedDebugGroup group("hud");
   const ImVec2 display(static_cast<float>(size.x), static_cast<float>(size.y));
@@ -121,7 +129,8 @@ void Hud::render(const HudData& data, GLuint targetRgba8Texture, glm::ivec2 size
   ImGui::Render();
 
   fbo_.attachColor(0, targetRgba8Texture);
-  if (!fbo_.complete()) return;
+  if (!fbo_.complete())
+    return;
   GLint previousDraw = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousDraw);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());

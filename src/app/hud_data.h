@@ -14,7 +14,7 @@ struct HudPassTiming {
 };
 
 struct HudSplash {
-  bool active = false;  // while true only the splash is drawn (planet generating, sky baking)
+  bool active = false;   // while true only the splash is drawn (planet generating, sky baking)
   float progress = 0.0f; // 0..1, clamped when drawn
   std::string label;     // e.g. "Marching the planet"
 };
@@ -39,21 +39,21 @@ struct HudData {
   bool brushCarve = false; // false: add terrain (left mouse), true: carve (right mouse)
   std::string brushKind;   // empty or "sculpt": the add/carve line; else e.g. "smooth", "stamp cube"
   std::size_t undoDepth = 0, redoDepth = 0; // the undo line shows when either is non-zero
-  std::string notice;      // save/load confirmation or error, shown for two seconds
+  std::string notice;                       // save/load confirmation or error, shown for two seconds
   bool noticeError = false;
   bool exposureAuto = true;
   float exposureValue = 1.0f; // shown only when exposureAuto is false
   double latitudeDeg = 0.0;
   double longitudeDeg = 0.0;
   std::uint64_t triangleCount = 0;
-  int grid = 0;               // density samples per axis; 0 = line omitted
-  std::string warning;        // e.g. the terrain pool could not grow; empty = omitted
-  std::string renderer;       // backend / GL_RENDERER line
-  std::string quality;        // preset name ("low"); empty: not shown
-  std::vector<std::string> qualityLines; // what the preset does per pass (help overlay)
-  bool showHelp = false;      // F1 toggles it (the app owns the flag)
+  int grid = 0;                           // density samples per axis; 0 = line omitted
+  std::string warning;                    // e.g. the terrain pool could not grow; empty = omitted
+  std::string renderer;                   // backend / GL_RENDERER line
+  std::string quality;                    // preset name ("low"); empty: not shown
+  std::vector<std::string> qualityLines;  // what the preset does per pass (help overlay)
+  bool showHelp = false;                  // F1 toggles it (the app owns the flag)
   std::vector<HudPassTiming> passTimings; // empty: the section is omitted
-  bool passTimingsOpen = false; // initial state of the collapsible section; the user may toggle it
+  bool passTimingsOpen = false;           // initial state of the collapsible section; the user may toggle it
   HudSplash splash;
   HudProfiler profiler;
   bool recording = false; // F6 / --record: "REC" in the corner

@@ -16,13 +16,15 @@ constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGui
                                            ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoNav |
                                            ImGuiWindowFlags_NoFocusOnAppearing;
 constexpr float kMargin = 8.0f;
-const ImVec4 kAddColour(0.45f, 0.95f, 0.45f, 1.0f);   // matches the green brush gizmo
-const ImVec4 kCarveColour(1.0f, 0.45f, 0.40f, 1.0f);  // matches the red brush gizmo
-const ImVec4 kToolColour(0.55f, 0.80f, 1.00f, 1.0f);  // smooth / flatten / stamp (gizmo is blue-ish too)
+const ImVec4 kAddColour(0.45f, 0.95f, 0.45f, 1.0f);  // matches the green brush gizmo
+const ImVec4 kCarveColour(1.0f, 0.45f, 0.40f, 1.0f); // matches the red brush gizmo
+const ImVec4 kToolColour(0.55f, 0.80f, 1.00f, 1.0f); // smooth / flatten / stamp (gizmo is blue-ish too)
 const ImVec4 kDimColour(0.70f, 0.72f, 0.78f, 1.0f);
 const ImVec4 kTitleColour(0.95f, 0.78f, 0.45f, 1.0f);
 
-void text(const std::string& s) { ImGui::TextUnformatted(s.c_str(), s.c_str() + s.size()); }
+void text(const std::string& s) {
+  ImGui::TextUnformatted(s.c_str(), s.c_str() + s.size());
+}
 void text(const ImVec4& colour, const std::string& s) {
   ImGui::PushStyleColor(ImGuiCol_Text, colour);
   text(s);
@@ -51,11 +53,14 @@ void drawCrosshair(ImVec2 size) {
 }
 
 void drawTimings(const HudData& d) {
-  if (d.passTimings.empty()) return;
+  if (d.passTimings.empty())
+    return;
   ImGui::SetNextItemOpen(d.passTimingsOpen, ImGuiCond_Once);
-  if (!ImGui::CollapsingHeader("Pass timings")) return;
+  if (!ImGui::CollapsingHeader("Pass timings"))
+    return;
   constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg;
-  if (!ImGui::BeginTable("##timings", 3, kFlags)) return;
+  if (!ImGui::BeginTable("##timings", 3, kFlags))
+    return;
   ImGui::TableSetupColumn("pass");
   ImGui::TableSetupColumn("gpu ms");
   ImGui::TableSetupColumn("cpu ms");
@@ -93,14 +98,19 @@ void drawInfoPanel(const HudData& d) {
   if (ImGui::Begin("##hud.info", nullptr, kOverlayFlags | ImGuiWindowFlags_AlwaysAutoResize)) {
     text(formatFps(d.fps, d.frameMs));
     const bool sculpt = d.brushKind.empty() || d.brushKind == "sculpt";
-    text(!sculpt ? kToolColour : d.brushCarve ? kCarveColour : kAddColour,
+    text(!sculpt        ? kToolColour
+         : d.brushCarve ? kCarveColour
+                        : kAddColour,
          formatBrushKind(d.brushRadius, d.brushKind, d.brushCarve));
-    if (d.undoDepth > 0 || d.redoDepth > 0) text(kDimColour, formatUndo(d.undoDepth, d.redoDepth));
+    if (d.undoDepth > 0 || d.redoDepth > 0)
+      text(kDimColour, formatUndo(d.undoDepth, d.redoDepth));
     text(formatExposure(d.exposureAuto, d.exposureValue));
     text(formatLatLon(d.latitudeDeg, d.longitudeDeg));
     text(formatTriangles(d.triangleCount));
-    if (!d.quality.empty()) text("quality: " + d.quality + " (--quality)");
-    if (d.grid > 0) text("grid " + std::to_string(d.grid) + "^3");
+    if (!d.quality.empty())
+      text("quality: " + d.quality + " (--quality)");
+    if (d.grid > 0)
+      text("grid " + std::to_string(d.grid) + "^3");
     if (!d.warning.empty()) {
       ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 220.0f);
       ImGui::PushStyleColor(ImGuiCol_Text, kCarveColour);
@@ -144,7 +154,8 @@ void drawHelp(const HudData& d, ImVec2 size) {
       ImGui::Spacing();
       text(kTitleColour, "QUALITY: " + d.quality + "  (--quality low|medium|high)");
       ImGui::Separator();
-      for (const std::string& line : d.qualityLines) text(kDimColour, line);
+      for (const std::string& line : d.qualityLines)
+        text(kDimColour, line);
     }
     text(kDimColour, "F1 closes this help");
   }
@@ -153,12 +164,15 @@ void drawHelp(const HudData& d, ImVec2 size) {
 
 // Save/load confirmation: one line centred near the top, over the image.
 void drawNotice(const HudData& d, ImVec2 size) {
-  if (d.notice.empty()) return;
+  if (d.notice.empty())
+    return;
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const ImVec2 ts = ImGui::CalcTextSize(d.notice.c_str());
   const ImVec2 pos(std::floor((size.x - ts.x) * 0.5f), std::floor(size.y * 0.12f));
-  dl->AddRectFilled(ImVec2(pos.x - 6, pos.y - 3), ImVec2(pos.x + ts.x + 6, pos.y + ts.y + 3), IM_COL32(0, 0, 0, 150), 3.0f);
-  dl->AddText(pos, d.noticeError ? IM_COL32(255, 115, 100, 255) : IM_COL32(235, 235, 235, 255), d.notice.c_str());
+  dl->AddRectFilled(ImVec2(pos.x - 6, pos.y - 3), ImVec2(pos.x + ts.x + 6, pos.y + ts.y + 3),
+                    IM_COL32(0, 0, 0, 150), 3.0f);
+  dl->AddText(pos, d.noticeError ? IM_COL32(255, 115, 100, 255) : IM_COL32(235, 235, 235, 255),
+              d.notice.c_str());
 }
 
 void drawHint(ImVec2 size) {
@@ -179,11 +193,13 @@ void drawSplash(const HudData& d, ImVec2 size, ImFont* titleFont) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
   if (ImGui::Begin("##hud.splash", nullptr, kOverlayFlags | ImGuiWindowFlags_NoScrollWithMouse)) {
-    if (titleFont) ImGui::PushFont(titleFont);
+    if (titleFont)
+      ImGui::PushFont(titleFont);
     ImGui::PushStyleColor(ImGuiCol_Text, kTitleColour);
     centredText("TERRANAUT", size.y * 0.36f - ImGui::GetFontSize() * 0.5f);
     ImGui::PopStyleColor();
-    if (titleFont) ImGui::PopFont();
+    if (titleFont)
+      ImGui::PopFont();
     const float barY = size.y * 0.60f;
     centredText(d.splash.label.c_str(), barY - ImGui::GetTextLineHeightWithSpacing() - 4.0f);
     const float barW = std::floor(std::min(size.x * 0.6f, 480.0f));
@@ -208,7 +224,8 @@ void buildFrame(const HudData& data, ImVec2 displaySize, ImFont* titleFont) {
   }
   drawInfoPanel(data);
   drawNotice(data, displaySize);
-  if (data.profiler.visible) drawProfiler(data.profiler, displaySize);
+  if (data.profiler.visible)
+    drawProfiler(data.profiler, displaySize);
   drawSessionStatus(data.recording, data.message, displaySize);
   if (data.showHelp) {
     drawHelp(data, displaySize);

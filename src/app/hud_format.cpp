@@ -33,14 +33,19 @@ template <class... Args> std::string format(const char* fmt, Args... args) {
 }
 
 // Non-finite inputs print as "--" rather than "nan"/"inf", which would read as a HUD bug.
-bool printable(double v) { return std::isfinite(v); }
+bool printable(double v) {
+  return std::isfinite(v);
+}
 
 } // namespace
 
-std::span<const HudControl> hudControls() { return kControls; }
+std::span<const HudControl> hudControls() {
+  return kControls;
+}
 
 std::string formatFps(float fps, float frameMs) {
-  if (!printable(fps) || !printable(frameMs)) return "fps --";
+  if (!printable(fps) || !printable(frameMs))
+    return "fps --";
   return format("fps %.1f  (%.2f ms)", fps, frameMs);
 }
 
@@ -50,7 +55,8 @@ std::string formatBrush(float radius, bool carve) {
 }
 
 std::string formatBrushKind(float radius, const std::string& kind, bool carve) {
-  if (kind.empty() || kind == "sculpt") return formatBrush(radius, carve);
+  if (kind.empty() || kind == "sculpt")
+    return formatBrush(radius, carve);
   return (printable(radius) ? format("brush %.2f", radius) : std::string("brush --")) + "  " + kind;
 }
 
@@ -59,19 +65,24 @@ std::string formatUndo(std::size_t undoDepth, std::size_t redoDepth) {
 }
 
 std::string formatExposure(bool autoMode, float value) {
-  if (autoMode) return "exp: AUTO";
-  if (!printable(value)) return "exp: --";
+  if (autoMode)
+    return "exp: AUTO";
+  if (!printable(value))
+    return "exp: --";
   // Two decimals with trailing zeros dropped (keeping one), so 1.5 reads "1.5" and 1.25 "1.25".
   std::string s = format("%.2f", value);
-  while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+  while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.')
+    s.pop_back();
   return "exp: " + s;
 }
 
 std::string formatLatLon(double latDeg, double lonDeg) {
-  if (!printable(latDeg) || !printable(lonDeg)) return "lat --  lon --";
+  if (!printable(latDeg) || !printable(lonDeg))
+    return "lat --  lon --";
   // Normalise the longitude into (-180, 180] so a controller that accumulates angles still reads well.
   double lon = std::remainder(lonDeg, 360.0);
-  if (lon <= -180.0) lon += 360.0;
+  if (lon <= -180.0)
+    lon += 360.0;
   const double lat = std::clamp(latDeg, -90.0, 90.0);
   return format("lat %.2f %c  lon %.2f %c", std::fabs(lat), lat < 0.0 ? 'S' : 'N', std::fabs(lon),
                 lon < 0.0 ? 'W' : 'E');
@@ -81,7 +92,8 @@ std::string formatTriangles(std::uint64_t count) {
   std::string digits = std::to_string(count);
   std::string out;
   for (size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    if (i > 0 && (digits.size() - i) % 3 == 0)
+      out += ',';
     out += digits[i];
   }
   return "tris " + out;

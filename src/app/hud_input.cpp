@@ -12,7 +12,8 @@ ImGuiContext* gTarget = nullptr;
 // GLFW calls back from glfwPollEvents, outside Hud::render, so the HUD's context is made current
 // for the forwarded call only and the caller's current context is put back afterwards.
 template <class F> void forward(F&& f) {
-  if (!gTarget) return;
+  if (!gTarget)
+    return;
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(gTarget);
   f();
@@ -20,7 +21,9 @@ template <class F> void forward(F&& f) {
 }
 } // namespace
 
-void setTargetContext(ImGuiContext* context) { gTarget = context; }
+void setTargetContext(ImGuiContext* context) {
+  gTarget = context;
+}
 
 void key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   forward([&] { ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods); });

@@ -12,7 +12,7 @@ void key(GLFWwindow* w, int key, int scancode, int action, int mods);
 void character(GLFWwindow* w, unsigned int codepoint);
 void mouseButton(GLFWwindow* w, int button, int action, int mods);
 void scroll(GLFWwindow* w, double dx, double dy);
-void windowFocus(GLFWwindow* w, int focused);  // the backend requires focus events (imgui 1.86)
+void windowFocus(GLFWwindow* w, int focused); // the backend requires focus events (imgui 1.86)
 void cursorEnter(GLFWwindow* w, int entered);
 
 // True while the free (uncaptured) cursor is over a HUD window, e.g. the pass-timings header: the

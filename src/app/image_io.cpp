@@ -15,7 +15,8 @@ namespace terranaut::app {
 namespace {
 
 bool fail(std::string* error, std::string msg) {
-  if (error) *error = std::move(msg);
+  if (error)
+    *error = std::move(msg);
   return false;
 }
 
@@ -37,10 +38,12 @@ bool writePng(const std::filesystem::path& path, int width, int height, std::spa
                            std::to_string(static_cast<size_t>(width) * height * 4));
 
   std::vector<std::uint8_t> encoded;
-  if (!stbi_write_png_to_func(appendBytes, &encoded, width, height, 4, rgba.data(), width * 4) || encoded.empty())
+  if (!stbi_write_png_to_func(appendBytes, &encoded, width, height, 4, rgba.data(), width * 4) ||
+      encoded.empty())
     return fail(error, name + ": PNG encoding failed");
 
-  return io::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()), error);
+  return io::writeFileAtomic(
+      path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()), error);
 }
 
 bool writePng(const std::filesystem::path& path, const Image& image, std::string* error) {
@@ -55,7 +58,8 @@ std::optional<Image> readPng(const std::filesystem::path& path, std::string* err
     return std::nullopt;
   }
   int w = 0, h = 0, channels = 0;
-  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(name.c_str(), &w, &h, &channels, 4), stbi_image_free);
+  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(name.c_str(), &w, &h, &channels, 4),
+                                                 stbi_image_free);
   if (!data) {
     const char* why = stbi_failure_reason();
     fail(error, name + ": cannot decode image (" + std::string(why ? why : "unknown error") + ")");

@@ -24,11 +24,11 @@ struct FlagSpec {
 };
 constexpr char kValueSeparator = '\x1f';
 
-template <typename T>
-std::string parseInt(std::string_view s, T& out, T lo, T hi) {
+template <typename T> std::string parseInt(std::string_view s, T& out, T lo, T hi) {
   T v{};
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range) return "number out of range " + io::quoteToken(s);
+  if (ec == std::errc::result_out_of_range)
+    return "number out of range " + io::quoteToken(s);
   if (ec != std::errc() || ptr != s.data() + s.size())
     return "expected an integer, got " + io::quoteToken(s);
   if (v < lo || v > hi)
@@ -38,7 +38,8 @@ std::string parseInt(std::string_view s, T& out, T lo, T hi) {
 }
 
 template <typename E, size_t N>
-std::string parseEnum(std::string_view s, E& out, const std::array<std::pair<std::string_view, E>, N>& names) {
+std::string parseEnum(std::string_view s, E& out,
+                      const std::array<std::pair<std::string_view, E>, N>& names) {
   std::string choices;
   for (const auto& [n, e] : names) {
     if (n == s) {
@@ -51,7 +52,8 @@ std::string parseEnum(std::string_view s, E& out, const std::array<std::pair<std
 }
 
 std::string nonEmpty(std::string& out, std::string_view s) {
-  if (s.empty()) return "expected a file name";
+  if (s.empty())
+    return "expected a file name";
   out = std::string(s);
   return {};
 }
@@ -59,15 +61,15 @@ std::string nonEmpty(std::string& out, std::string_view s) {
 constexpr std::array<std::pair<std::string_view, Backend>, 4> kBackends{
     {{"auto", Backend::Auto}, {"glfw", Backend::Glfw}, {"egl", Backend::Egl}, {"osmesa", Backend::OSMesa}}};
 constexpr std::array<std::pair<std::string_view, DebugView>, 10> kViews{{{"albedo", DebugView::Albedo},
-                                                                        {"normal", DebugView::Normal},
-                                                                        {"depth", DebugView::Depth},
-                                                                        {"shadow", DebugView::Shadow},
-                                                                        {"cascades", DebugView::Cascades},
-                                                                        {"sky", DebugView::Sky},
-                                                                        {"lit", DebugView::Lit},
-                                                                        {"final", DebugView::Final},
-                                                                        {"ao", DebugView::Ao},
-                                                                        {"motion", DebugView::Motion}}};
+                                                                         {"normal", DebugView::Normal},
+                                                                         {"depth", DebugView::Depth},
+                                                                         {"shadow", DebugView::Shadow},
+                                                                         {"cascades", DebugView::Cascades},
+                                                                         {"sky", DebugView::Sky},
+                                                                         {"lit", DebugView::Lit},
+                                                                         {"final", DebugView::Final},
+                                                                         {"ao", DebugView::Ao},
+                                                                         {"motion", DebugView::Motion}}};
 constexpr std::array<std::pair<std::string_view, SceneKind>, 2> kScenes{
     {{"game", SceneKind::Game}, {"pattern", SceneKind::Pattern}}};
 constexpr std::array<std::pair<std::string_view, bool>, 2> kOnOff{{{"on", true}, {"off", false}}};
@@ -77,12 +79,16 @@ constexpr std::array<std::pair<std::string_view, AstronautFix>, 2> kFixes{
     {{"none", AstronautFix::None}, {"fbx2gltf", AstronautFix::Fbx2Gltf}}};
 
 std::string parseSize(Options& o, std::string_view s) {
-  const std::string bad = "expected WxH with 1.." + std::to_string(kMaxImageSize) + " each, got " + io::quoteToken(s);
+  const std::string bad =
+      "expected WxH with 1.." + std::to_string(kMaxImageSize) + " each, got " + io::quoteToken(s);
   size_t x = s.find('x');
-  if (x == std::string_view::npos) return bad;
+  if (x == std::string_view::npos)
+    return bad;
   Size size;
-  if (!parseInt(s.substr(0, x), size.width, 1, kMaxImageSize).empty()) return bad;
-  if (!parseInt(s.substr(x + 1), size.height, 1, kMaxImageSize).empty()) return bad;
+  if (!parseInt(s.substr(0, x), size.width, 1, kMaxImageSize).empty())
+    return bad;
+  if (!parseInt(s.substr(x + 1), size.height, 1, kMaxImageSize).empty())
+    return bad;
   // Each side may be up to 16384, but not both: 16384x16384 needs tens of GB of render targets.
   if (std::int64_t(size.width) * size.height > kMaxPixels)
     return io::quoteToken(s) + " is " + std::to_string(std::int64_t(size.width) * size.height) +
@@ -93,9 +99,12 @@ std::string parseSize(Options& o, std::string_view s) {
 
 std::string parseScreenshotEvery(Options& o, std::string_view v) {
   const std::size_t sep = v.find(kValueSeparator);
-  if (sep == std::string_view::npos) return "expected N DIR";
-  if (auto e = parseInt<std::uint64_t>(v.substr(0, sep), o.screenshotEvery, 1, UINT64_MAX); !e.empty()) return e;
-  if (v.size() == sep + 1) return "expected a directory";
+  if (sep == std::string_view::npos)
+    return "expected N DIR";
+  if (auto e = parseInt<std::uint64_t>(v.substr(0, sep), o.screenshotEvery, 1, UINT64_MAX); !e.empty())
+    return e;
+  if (v.size() == sep + 1)
+    return "expected a directory";
   return nonEmpty(o.screenshotDir, v.substr(sep + 1));
 }
 
@@ -103,7 +112,8 @@ std::string parseScreenshotEvery(Options& o, std::string_view v) {
 bool parseFloatIn(std::string_view s, float& out, float lo, float hi) {
   float v = 0.0f;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= lo && v <= hi)) return false;
+  if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= lo && v <= hi))
+    return false;
   out = v;
   return true;
 }
@@ -118,7 +128,8 @@ std::string parseTime(Options& o, std::string_view s) {
 
 std::string parseRenderScale(Options& o, std::string_view s) {
   float v = 0.0f;
-  if (!parseFloatIn(s, v, 0.25f, 1.0f)) return "expected a scale from 0.25 to 1, got " + io::quoteToken(s);
+  if (!parseFloatIn(s, v, 0.25f, 1.0f))
+    return "expected a scale from 0.25 to 1, got " + io::quoteToken(s);
   o.renderScale = v;
   return {};
 }
@@ -225,7 +236,8 @@ const std::array kFlags = {
 
 const FlagSpec* findFlag(std::string_view name) {
   for (const FlagSpec& f : kFlags)
-    if (f.name == name) return &f;
+    if (f.name == name)
+      return &f;
   return nullptr;
 }
 
@@ -248,31 +260,37 @@ OptionsResult parseOptions(const std::vector<std::string>& args) {
       body = body.substr(0, eq);
     }
     const FlagSpec* flag = findFlag(body);
-    if (!flag) return fail("unknown flag " + io::quoteToken("--" + std::string(body)));
+    if (!flag)
+      return fail("unknown flag " + io::quoteToken("--" + std::string(body)));
     const std::string flagName = "--" + std::string(flag->name);
     std::string_view value;
     if (flag->metavar.empty()) {
-      if (inlineValue) return fail(flagName + " takes no value");
+      if (inlineValue)
+        return fail(flagName + " takes no value");
     } else if (inlineValue) {
       value = *inlineValue;
     } else {
-      if (i + 1 >= args.size()) return fail(flagName + ": missing value " + std::string(flag->metavar));
+      if (i + 1 >= args.size())
+        return fail(flagName + ": missing value " + std::string(flag->metavar));
       value = args[++i];
     }
     std::string joined;
     if (flag->twoValues) {
-      if (i + 1 >= args.size()) return fail(flagName + ": missing value " + std::string(flag->metavar));
+      if (i + 1 >= args.size())
+        return fail(flagName + ": missing value " + std::string(flag->metavar));
       joined = std::string(value) + kValueSeparator + args[++i];
       value = joined;
     }
-    if (std::string e = flag->set(r.options, value); !e.empty()) return fail(flagName + ": " + e);
+    if (std::string e = flag->set(r.options, value); !e.empty())
+      return fail(flagName + ": " + e);
   }
   return r;
 }
 
 OptionsResult parseOptions(int argc, const char* const* argv) {
   std::vector<std::string> args;
-  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i] ? argv[i] : "");
+  for (int i = 1; i < argc; ++i)
+    args.emplace_back(argv[i] ? argv[i] : "");
   return parseOptions(args);
 }
 
@@ -281,9 +299,12 @@ std::string helpText() {
                     "exit codes: 0 ok, 2 usage, 3 bad asset or input file, 4 GL or context\n";
   for (const FlagSpec& f : kFlags) {
     std::string left = "  --" + std::string(f.name);
-    if (!f.metavar.empty()) left += " " + std::string(f.metavar);
-    if (left.size() < 28) left.resize(28, ' ');
-    else left += "\n" + std::string(28, ' ');
+    if (!f.metavar.empty())
+      left += " " + std::string(f.metavar);
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "\n" + std::string(28, ' ');
     out += left + std::string(f.help) + "\n";
   }
   return out;
@@ -292,14 +313,25 @@ std::string helpText() {
 template <typename E, size_t N>
 static std::string_view nameOf(E e, const std::array<std::pair<std::string_view, E>, N>& names) {
   for (const auto& [n, v] : names)
-    if (v == e) return n;
+    if (v == e)
+      return n;
   return "?";
 }
 
-std::string_view backendName(Backend b) { return nameOf(b, kBackends); }
-std::string_view debugViewName(DebugView v) { return nameOf(v, kViews); }
-std::string_view sceneName(SceneKind s) { return nameOf(s, kScenes); }
-std::string_view astronautFixName(AstronautFix f) { return nameOf(f, kFixes); }
-std::string_view qualityLevelName(QualityLevel q) { return nameOf(q, kQualities); }
+std::string_view backendName(Backend b) {
+  return nameOf(b, kBackends);
+}
+std::string_view debugViewName(DebugView v) {
+  return nameOf(v, kViews);
+}
+std::string_view sceneName(SceneKind s) {
+  return nameOf(s, kScenes);
+}
+std::string_view astronautFixName(AstronautFix f) {
+  return nameOf(f, kFixes);
+}
+std::string_view qualityLevelName(QualityLevel q) {
+  return nameOf(q, kQualities);
+}
 
 } // namespace terranaut::app

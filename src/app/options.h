@@ -62,19 +62,19 @@ struct Options {
   DebugView view = DebugView::Final;
   SceneKind scene = SceneKind::Game;
   std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
-  bool noDebug = false; // --no-debug: no KHR_debug context
+  bool noDebug = false;                // --no-debug: no KHR_debug context
   std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
   std::optional<float> renderScale;    // --render-scale S: overrides the preset's internal resolution
-  std::string save;     // --save FILE: write the game there at the end of the run
-  std::string load;     // --load FILE: start from this save
-  std::string dataDir;  // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
+  std::string save;                    // --save FILE: write the game there at the end of the run
+  std::string load;                    // --load FILE: start from this save
+  std::string dataDir;          // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
   std::optional<bool> autosave; // --autosave on|off; unset: on in a window, off headless
   // Issue 18: session recording, periodic screenshots, timedemo, profiler overlay.
-  std::string record;                 // --record FILE: write the session's input script
-  std::uint64_t screenshotEvery = 0;  // --screenshot-every N DIR (0: off)
+  std::string record;                // --record FILE: write the session's input script
+  std::uint64_t screenshotEvery = 0; // --screenshot-every N DIR (0: off)
   std::string screenshotDir;
-  std::string timedemo;               // --timedemo FILE: replay headless as fast as possible, report timings
-  bool hudProfiler = false;           // --hud-profiler: draw the F3 profiler in headless images too
+  std::string timedemo;     // --timedemo FILE: replay headless as fast as possible, report timings
+  bool hudProfiler = false; // --hud-profiler: draw the F3 profiler in headless images too
 };
 
 // Either options or a one-line usage error naming the flag; the caller prints it and exits 2.

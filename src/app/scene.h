@@ -35,9 +35,15 @@ public:
   // wall time of the frame in a window, 0 headless (the HUD then shows no fps: images stay deterministic).
   virtual void drawHud(double frameMs) { (void)frameMs; }
   // Writes the run's extra outputs (--export-mesh, --export-density, --dump-graph); false + message.
-  virtual bool writeExports(std::string& error) { (void)error; return true; }
+  virtual bool writeExports(std::string& error) {
+    (void)error;
+    return true;
+  }
   // --bench: JSON lines (per measured item, then the per-pass frame report as one object).
-  virtual std::string benchReport(long frames) { (void)frames; return "{}\n"; }
+  virtual std::string benchReport(long frames) {
+    (void)frames;
+    return "{}\n";
+  }
   // Recordings and --timedemo (session_tools.h): the simulation's state hash (16 hex digits, empty
   // for scenes without one), the render graph's pass timings, the REC / message line.
   virtual std::string stateHash() const { return {}; }

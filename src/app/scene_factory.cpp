@@ -8,7 +8,8 @@
 namespace terranaut::app {
 
 std::unique_ptr<Scene> makeScene(const SceneContext& ctx) {
-  if (!ctx.options.viewModel.empty()) return makeViewModelScene(ctx);
+  if (!ctx.options.viewModel.empty())
+    return makeViewModelScene(ctx);
   switch (ctx.options.scene) {
   case SceneKind::Pattern:
     return std::make_unique<PatternSceneAdapter>(ctx.shaders, ctx.size);

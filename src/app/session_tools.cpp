@@ -78,8 +78,8 @@ bool SessionTools::checkOutputs(const Options& opt, std::string& why) {
   return true;
 }
 
-SessionTools::SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string quality, std::string backend,
-                           std::string renderer, std::string timing)
+SessionTools::SessionTools(const Options& opt, glm::ivec2 size, int grid, std::string quality,
+                           std::string backend, std::string renderer, std::string timing)
     : opt_(opt), size_(size), grid_(grid), quality_(std::move(quality)), backend_(std::move(backend)),
       renderer_(std::move(renderer)), timing_(std::move(timing)), recorder_({GLFW_KEY_F6}) {
   std::time_t now = std::time(nullptr);

@@ -1,5 +1,6 @@
-// ViewModelScene: load (a file that does not load is an error: the model is the point), pick the clip, frame the posed bounds, and render each frame
-// through passes::Renderer with the model's GPU-skinned drawer and a ground disc.
+// ViewModelScene: load (a file that does not load is an error: the model is the point), pick the clip, frame
+// the posed bounds, and render each frame through passes::Renderer with the model's GPU-skinned drawer and a
+// ground disc.
 #include "app/view_model_scene.h"
 
 #include "app/flag_rules.h"
@@ -16,10 +17,12 @@
 namespace terranaut::app {
 
 namespace {
-constexpr float kFovY = 0.7853982f; // 45 degrees
+constexpr float kFovY = 0.7853982f;                                         // 45 degrees
 const glm::vec3 kTowardSun = glm::normalize(glm::vec3(0.45f, 0.8f, 0.65f)); // front-right, high
 
-passes::DebugView toPasses(DebugView v) { return static_cast<passes::DebugView>(static_cast<int>(v)); }
+passes::DebugView toPasses(DebugView v) {
+  return static_cast<passes::DebugView>(static_cast<int>(v));
+}
 static_assert(static_cast<int>(DebugView::Motion) == static_cast<int>(passes::DebugView::Motion));
 
 astronaut::ArmatureFix toArmatureFix(AstronautFix f) {
@@ -43,17 +46,21 @@ ModelFraming frameBounds(glm::vec3 boundsMin, glm::vec3 boundsMax, float fovY, f
 }
 
 int resolveClip(const astronaut::Model& model, const std::string& clip, const std::string& file) {
-  if (clip.empty()) return model.clips.empty() ? -1 : 0;
+  if (clip.empty())
+    return model.clips.empty() ? -1 : 0;
   const int found = model.findClip(clip);
-  if (found >= 0) return found;
+  if (found >= 0)
+    return found;
   // Playing clip 0 instead (as this did before) renders a picture of something the user did not ask for.
   const std::string shownFile = "'" + io::printable(file) + "'";
-  if (model.clips.empty()) throw UsageError("--clip " + io::quoteToken(clip) + ": " + shownFile + " has no animation clips");
+  if (model.clips.empty())
+    throw UsageError("--clip " + io::quoteToken(clip) + ": " + shownFile + " has no animation clips");
   constexpr std::size_t kListed = 16; // names come from the file: the line stays bounded
   std::string names;
   for (std::size_t i = 0; i < model.clips.size() && i < kListed; ++i)
     names += (i ? ", " : "") + io::quoteToken(model.clips[i].name);
-  if (model.clips.size() > kListed) names += ", ... (" + std::to_string(model.clips.size()) + " in all)";
+  if (model.clips.size() > kListed)
+    names += ", ... (" + std::to_string(model.clips.size()) + " in all)";
   throw UsageError("--clip " + io::quoteToken(clip) + ": no such clip in " + shownFile + "; it has " + names);
 }
 
@@ -64,14 +71,15 @@ ViewModelScene::ViewModelScene(const SceneContext& ctx) : options_(ctx.options),
   // show without the file: runApp turns this into one error line and exit 3, before any output.
   std::string loadError;
   auto m = astronaut::tryLoadModel(options_.viewModel, lo, &loadError);
-  if (!m) throw std::runtime_error("--view-model: " + loadError);
+  if (!m)
+    throw std::runtime_error("--view-model: " + loadError);
   model_ = std::move(*m);
   clip_ = resolveClip(model_, options_.clip, options_.viewModel);
 
   // Frame the pose the first frame shows, so a file whose bind pose differs from its animated pose
   // (root matrices, armature fixes) is still centred.
   const astronaut::Pose pose = clip_ >= 0 ? astronaut::sampleClip(model_, model_.clips[std::size_t(clip_)],
-                                                                 animationTime(), astronaut::Wrap::Loop)
+                                                                  animationTime(), astronaut::Wrap::Loop)
                                           : astronaut::restPose(model_);
   const astronaut::SkinnedMesh posed = astronaut::skinModel(model_, pose);
   glm::vec3 lo3(0.0f), hi3(0.0f);
@@ -107,7 +115,9 @@ float ViewModelScene::animationTime() const {
   return options_.time ? *options_.time : static_cast<float>(simTime_);
 }
 
-void ViewModelScene::step(const platform::InputState& /*input*/, double dt) { simTime_ += dt; }
+void ViewModelScene::step(const platform::InputState& /*input*/, double dt) {
+  simTime_ += dt;
+}
 
 passes::FrameInputs ViewModelScene::frameInputs() const {
   passes::FrameInputs in;
@@ -133,14 +143,16 @@ void ViewModelScene::render(glm::ivec2 size) {
     framing_ = frameBounds(framing_.boundsMin, framing_.boundsMax, kFovY, float(size.x) / float(size.y));
   }
   const astronaut::Pose pose = clip_ >= 0 ? astronaut::sampleClip(model_, model_.clips[std::size_t(clip_)],
-                                                                 animationTime(), astronaut::Wrap::Loop)
+                                                                  animationTime(), astronaut::Wrap::Loop)
                                           : astronaut::restPose(model_);
   drawer_->setPose(pose, glm::mat4(1.0f));
   renderer_->render(frameInputs());
   ++frame_;
 }
 
-unsigned ViewModelScene::outputTexture() const { return renderer_->outputTexture(); }
+unsigned ViewModelScene::outputTexture() const {
+  return renderer_->outputTexture();
+}
 
 void ViewModelScene::dumpState(nlohmann::json& j) const {
   j["scene"] = "view-model";
@@ -153,6 +165,8 @@ void ViewModelScene::dumpState(nlohmann::json& j) const {
   j["boundsMax"] = {framing_.boundsMax.x, framing_.boundsMax.y, framing_.boundsMax.z};
 }
 
-std::unique_ptr<Scene> makeViewModelScene(const SceneContext& ctx) { return std::make_unique<ViewModelScene>(ctx); }
+std::unique_ptr<Scene> makeViewModelScene(const SceneContext& ctx) {
+  return std::make_unique<ViewModelScene>(ctx);
+}
 
 } // namespace terranaut::app

@@ -14,7 +14,7 @@
 namespace terranaut::astronaut::gpu {
 class AstronautRenderer;
 class GroundDisc;
-}
+} // namespace terranaut::astronaut::gpu
 
 namespace terranaut::app {
 

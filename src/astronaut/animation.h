@@ -32,7 +32,8 @@ void evaluateGlobals(const Model& model, const Pose& pose, std::vector<glm::mat4
 // Skin matrices in model space:  skin.rootTransform * global(joint) * inverseBind(joint).
 // Convention: as the glTF spec requires, the transform of the node that carries the skinned mesh
 // is ignored, so skinned vertices are drawn with the model's (not the mesh node's) transform.
-void skinMatrices(const Model& model, int skin, const std::vector<glm::mat4>& globals, std::vector<glm::mat4>& out);
+void skinMatrices(const Model& model, int skin, const std::vector<glm::mat4>& globals,
+                  std::vector<glm::mat4>& out);
 
 // Crossfade: t = 0 gives a, t = 1 gives b; translation/scale lerp, rotation shortest-path slerp.
 void blendPoses(const Pose& a, const Pose& b, float t, Pose& out);

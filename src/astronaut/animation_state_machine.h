@@ -22,11 +22,11 @@ struct GaitInput {
 struct StateMachineConfig {
   std::string idleClip = "Idle", walkClip = "Walk", runClip = "Run", jumpClip = "Jump";
   float crossfadeSeconds = 0.2f;
-  float idleSpeed = 0.1f;         // below this ground speed the figure idles
+  float idleSpeed = 0.1f; // below this ground speed the figure idles
   float minRate = 0.25f, maxRate = 3.0f;
-  float walkNaturalSpeed = 0.0f;  // units/s the Walk clip covers at rate 1; 0: measure from the clip
+  float walkNaturalSpeed = 0.0f; // units/s the Walk clip covers at rate 1; 0: measure from the clip
   float runNaturalSpeed = 0.0f;
-  float jumpHoldTime = 0.55f;     // Jump clip time to hold while still airborne (the tuck); < 0: never hold
+  float jumpHoldTime = 0.55f; // Jump clip time to hold while still airborne (the tuck); < 0: never hold
 };
 
 // Ground speed a locomotion clip implies at rate 1: the mean horizontal speed of the planted foot

@@ -23,7 +23,8 @@ void skinVertices(std::span<const glm::vec4> positions, std::span<const glm::vec
   for (std::size_t v = first; v < first + count; ++v) {
     glm::mat4 m(0.0f);
     for (int i = 0; i < 4; ++i)
-      if (weights[v][i] != 0.0f && joints[v][i] < skinMats.size()) m += weights[v][i] * skinMats[joints[v][i]];
+      if (weights[v][i] != 0.0f && joints[v][i] < skinMats.size())
+        m += weights[v][i] * skinMats[joints[v][i]];
     outPositions[v] = glm::vec4(glm::vec3(m * glm::vec4(glm::vec3(positions[v]), 1.0f)), 1.0f);
     outNormals[v] = transformNormal(m, normals[v]);
   }
@@ -38,13 +39,15 @@ SkinnedMesh skinModel(const Model& model, const Pose& pose) {
   std::vector<char> meshDone(model.meshes.size(), 0);
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const Node& node = model.nodes[n];
-    if (node.mesh < 0 || meshDone[std::size_t(node.mesh)]) continue;
+    if (node.mesh < 0 || meshDone[std::size_t(node.mesh)])
+      continue;
     meshDone[std::size_t(node.mesh)] = 1;
-    if (node.skin >= 0) skinMatrices(model, node.skin, globals, mats);
+    if (node.skin >= 0)
+      skinMatrices(model, node.skin, globals, mats);
     for (const Primitive& p : model.meshes[std::size_t(node.mesh)].primitives) {
       if (node.skin >= 0 && p.skinned) {
-        skinVertices(model.positions, model.normals, model.joints, model.weights, mats, p.firstVertex, p.vertexCount,
-                     out.positions, out.normals);
+        skinVertices(model.positions, model.normals, model.joints, model.weights, mats, p.firstVertex,
+                     p.vertexCount, out.positions, out.normals);
         continue;
       }
       const glm::mat4& g = globals[n];

@@ -40,7 +40,8 @@ Model makeFallbackFigure() {
       m.joints.emplace_back(0u);
       m.weights.emplace_back(1, 0, 0, 0);
     }
-    for (std::uint32_t i : parts[p].indices) m.indices.push_back(prim.firstVertex + i);
+    for (std::uint32_t i : parts[p].indices)
+      m.indices.push_back(prim.firstVertex + i);
     mesh.primitives.push_back(prim);
   }
   m.meshes.push_back(mesh);

@@ -9,7 +9,8 @@ namespace terranaut::astronaut::detail {
 
 // Fills model.meshes and the vertex/index arrays. meshMaxJoint[m] is the largest joint index
 // with non-zero weight used by mesh m (-1 when it has no skinned primitive).
-void importMeshes(const AccessorContext& ctx, const LoadOptions& options, Model& model, std::vector<int>& meshMaxJoint);
+void importMeshes(const AccessorContext& ctx, const LoadOptions& options, Model& model,
+                  std::vector<int>& meshMaxJoint);
 // Fills model.clips; requires model.nodes.
 void importClips(const AccessorContext& ctx, Model& model);
 

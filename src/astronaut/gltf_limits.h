@@ -14,8 +14,8 @@ inline constexpr int kMaxJsonDepth = 64;                          // real assets
 inline constexpr std::uint64_t kMaxNodes = 65536;
 inline constexpr std::uint64_t kMaxJointsPerSkin = 1024;
 inline constexpr std::uint64_t kMaxAccessorCount = 1ull << 24; // elements of one accessor
-inline constexpr int kMaxImageSide = 4096;                      // pixels per side of one image
-inline constexpr std::uint64_t kMaxImageTexels = 1ull << 24;    // decoded texels of all images together
+inline constexpr int kMaxImageSide = 4096;                     // pixels per side of one image
+inline constexpr std::uint64_t kMaxImageTexels = 1ull << 24;   // decoded texels of all images together
 
 namespace detail {
 

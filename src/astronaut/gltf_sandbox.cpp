@@ -16,19 +16,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool anyFileExists(const std::string&, void*) { return true; }
-std::string noExpansion(const std::string& path, void*) { return path; }
+bool anyFileExists(const std::string&, void*) {
+  return true;
+}
+std::string noExpansion(const std::string& path, void*) {
+  return path;
+}
 bool neverWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err) *err += "the loader never writes files";
+  if (err)
+    *err += "the loader never writes files";
   return false;
 }
 
 bool inside(const fs::path& dir, const fs::path& p) {
   std::error_code ec;
   const fs::path d = fs::canonical(dir.empty() ? fs::path(".") : dir, ec);
-  if (ec) return false;
+  if (ec)
+    return false;
   const fs::path f = fs::weakly_canonical(p, ec);
-  if (ec) return false;
+  if (ec)
+    return false;
   auto [di, fi] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
   return di == d.end() && fi != f.end();
 }
@@ -38,14 +45,18 @@ bool readSandboxed(std::vector<unsigned char>* out, std::string* err, const std:
   std::string rel = path;
   if (!box.baseDir.empty() && path.rfind(box.baseDir, 0) == 0) {
     rel = path.substr(box.baseDir.size());
-    if (!rel.empty() && rel.front() == '/' && box.baseDir.back() != '/') rel.erase(0, 1);
+    if (!rel.empty() && rel.front() == '/' && box.baseDir.back() != '/')
+      rel.erase(0, 1);
   }
   auto refuse = [&](const std::string& why) {
-    if (err) *err += io::quoteToken(rel, 200) + " " + why;
+    if (err)
+      *err += io::quoteToken(rel, 200) + " " + why;
     return false;
   };
-  if (std::string p = uriProblem(rel); !p.empty()) return refuse(p);
-  if (!inside(box.baseDir, path)) return refuse("resolves outside the model's directory (through a link)");
+  if (std::string p = uriProblem(rel); !p.empty())
+    return refuse(p);
+  if (!inside(box.baseDir, path))
+    return refuse("resolves outside the model's directory (through a link)");
   const io::ReadOutcome r = io::readRegularFile(path, kMaxBufferBytes - box.bufferBytes, *out);
   if (!r.ok()) {
     if (r.error == io::ReadError::TooLarge)
@@ -59,12 +70,14 @@ bool readSandboxed(std::vector<unsigned char>* out, std::string* err, const std:
 bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                const unsigned char* bytes, int size, void* user) {
   auto& box = *static_cast<LoadSandbox*>(user);
-  if (!box.decodeImages) return true;
+  if (!box.decodeImages)
+    return true;
   const std::string where = "images[" + std::to_string(index) + "]";
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
     const char* why = stbi_failure_reason();
-    if (err) *err += where + " is not a decodable image (" + std::string(why ? why : "unknown format") + ")";
+    if (err)
+      *err += where + " is not a decodable image (" + std::string(why ? why : "unknown format") + ")";
     return false;
   }
   if (w > kMaxImageSide || h > kMaxImageSide) {
@@ -75,13 +88,16 @@ bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::s
   }
   box.texels += std::uint64_t(w) * std::uint64_t(h);
   if (box.texels > kMaxImageTexels) {
-    if (err) *err += where + ": the images hold more than the limit of " + std::to_string(kMaxImageTexels) + " texels in all";
+    if (err)
+      *err += where + ": the images hold more than the limit of " + std::to_string(kMaxImageTexels) +
+              " texels in all";
     return false;
   }
   stbi_uc* data = stbi_load_from_memory(bytes, size, &w, &h, &channels, 4);
   if (!data) {
     const char* why = stbi_failure_reason();
-    if (err) *err += where + " cannot be decoded (" + std::string(why ? why : "unknown error") + ")";
+    if (err)
+      *err += where + " cannot be decoded (" + std::string(why ? why : "unknown error") + ")";
     return false;
   }
   image->width = w;

@@ -10,8 +10,8 @@
 namespace terranaut::astronaut::detail {
 
 struct LoadSandbox {
-  std::string baseDir;          // the model's directory as given ("" or "." for the working directory)
-  bool decodeImages = true;     // false: images are skipped, not decoded
+  std::string baseDir;           // the model's directory as given ("" or "." for the working directory)
+  bool decodeImages = true;      // false: images are skipped, not decoded
   std::uint64_t bufferBytes = 0; // read from external files so far
   std::uint64_t texels = 0;      // decoded so far
 };

@@ -16,13 +16,15 @@ glm::mat4 trsToMatrix(const Trs& trs) {
 
 int Model::findNode(const std::string& name) const {
   for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (nodes[i].name == name) return int(i);
+    if (nodes[i].name == name)
+      return int(i);
   return -1;
 }
 
 int Model::findClip(const std::string& name) const {
   for (std::size_t i = 0; i < clips.size(); ++i)
-    if (clips[i].name == name) return int(i);
+    if (clips[i].name == name)
+      return int(i);
   return -1;
 }
 

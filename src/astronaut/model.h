@@ -29,8 +29,8 @@ struct Node {
   std::string name;
   int parent = -1;
   std::vector<int> children;
-  Trs rest;                 // rest transform (used unless useMatrix)
-  bool useMatrix = false;   // glTF "matrix" nodes are never animated (the loader converts them if they are)
+  Trs rest;               // rest transform (used unless useMatrix)
+  bool useMatrix = false; // glTF "matrix" nodes are never animated (the loader converts them if they are)
   glm::mat4 matrix{1.0f};
   int mesh = -1;
   int skin = -1;
@@ -59,7 +59,7 @@ struct Primitive {
   std::uint32_t vertexCount = 0;
   std::uint32_t firstIndex = 0;
   std::uint32_t indexCount = 0;
-  int material = -1; // -1: default material
+  int material = -1;    // -1: default material
   bool skinned = false; // had JOINTS_0 and WEIGHTS_0
 };
 
@@ -70,8 +70,8 @@ struct Mesh {
 
 struct Skin {
   std::string name;
-  std::vector<int> joints;              // node indices; vertex joint indices point into this list
-  std::vector<glm::mat4> inverseBind;   // one per joint (identity when the file has none)
+  std::vector<int> joints;            // node indices; vertex joint indices point into this list
+  std::vector<glm::mat4> inverseBind; // one per joint (identity when the file has none)
   int skeleton = -1;
   // Applied left-most to every skin matrix: identity, or the FBX2glTF armature fix.
   glm::mat4 rootTransform{1.0f};
@@ -103,8 +103,8 @@ struct Model {
   std::vector<glm::vec4> positions; // w = 1
   std::vector<glm::vec4> normals;   // w = 0, unit length
   std::vector<glm::vec2> uvs;
-  std::vector<glm::uvec4> joints;   // indices into the owning skin's joint list (0 when unskinned)
-  std::vector<glm::vec4> weights;   // sum to 1 for skinned vertices, (1,0,0,0) when unskinned
+  std::vector<glm::uvec4> joints; // indices into the owning skin's joint list (0 when unskinned)
+  std::vector<glm::vec4> weights; // sum to 1 for skinned vertices, (1,0,0,0) when unskinned
   std::vector<std::uint32_t> indices;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;

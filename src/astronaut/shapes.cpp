@@ -17,8 +17,10 @@ struct RingBuilder {
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       const glm::vec3 &a = mesh.positions[mesh.indices[t]], &b = mesh.positions[mesh.indices[t + 1]],
                       &c = mesh.positions[mesh.indices[t + 2]];
-      const glm::vec3 n = mesh.normals[mesh.indices[t]] + mesh.normals[mesh.indices[t + 1]] + mesh.normals[mesh.indices[t + 2]];
-      if (glm::dot(glm::cross(b - a, c - a), n) < 0.0f) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+      const glm::vec3 n = mesh.normals[mesh.indices[t]] + mesh.normals[mesh.indices[t + 1]] +
+                          mesh.normals[mesh.indices[t + 2]];
+      if (glm::dot(glm::cross(b - a, c - a), n) < 0.0f)
+        std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
     }
   }
   // ringCount rings of `segments` vertices each were pushed after the south pole (index 0); the
@@ -44,7 +46,8 @@ void ShapeMesh::append(const ShapeMesh& other) {
   const std::uint32_t base = std::uint32_t(positions.size());
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
   normals.insert(normals.end(), other.normals.begin(), other.normals.end());
-  for (std::uint32_t i : other.indices) indices.push_back(base + i);
+  for (std::uint32_t i : other.indices)
+    indices.push_back(base + i);
 }
 
 ShapeMesh makeEllipsoid(glm::vec3 center, glm::vec3 radii, int segments, int rings) {
@@ -83,8 +86,9 @@ ShapeMesh makeCapsule(glm::vec3 a, glm::vec3 bEnd, float radius, int segments, i
     const glm::vec3 c = half == 0 ? a : bEnd;
     // South cap: latitudes -90..0 (exclusive of the pole); north cap: 0..90.
     for (int r = half == 0 ? 1 : 0; r <= (half == 0 ? capRings : capRings - 1); ++r) {
-      const float phi = half == 0 ? -glm::half_pi<float>() + glm::half_pi<float>() * float(r) / float(capRings)
-                                  : glm::half_pi<float>() * float(r) / float(capRings);
+      const float phi = half == 0
+                            ? -glm::half_pi<float>() + glm::half_pi<float>() * float(r) / float(capRings)
+                            : glm::half_pi<float>() * float(r) / float(capRings);
       for (int s = 0; s < segments; ++s) {
         const float theta = glm::two_pi<float>() * float(s) / float(segments);
         push(c, std::cos(phi) * (std::cos(theta) * u + std::sin(theta) * v) + std::sin(phi) * d);
@@ -113,8 +117,10 @@ ShapeMesh makeBox(glm::vec3 center, glm::vec3 h) {
         m.normals.push_back(n);
       }
       // Quad corners (-,-) (+,-) (+,+) (-,+) in (ua, va); ua x va = axis, so this winds outward for +.
-      if (sign > 0) m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-      else m.indices.insert(m.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+      if (sign > 0)
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+      else
+        m.indices.insert(m.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
     }
   }
   return m;

@@ -88,33 +88,45 @@ void Simulation::restore(std::vector<float>&& data, std::vector<float>&& referen
 }
 
 bool Simulation::undo() {
-  if (!undo_.undo(density_)) return false;
+  if (!undo_.undo(density_))
+    return false;
   ++changes_;
   return true;
 }
 
 bool Simulation::redo() {
-  if (!undo_.redo(density_)) return false;
+  if (!undo_.redo(density_))
+    return false;
   ++changes_;
   return true;
 }
 
-void Simulation::refreshSun() { towardSun_ = towardSun(controller_.state().up); }
+void Simulation::refreshSun() {
+  towardSun_ = towardSun(controller_.state().up);
+}
 
 void Simulation::step(const platform::InputState& in, float dt) {
   ++frame_;
-  if (in.pressed(GLFW_KEY_E)) exposure_ = exposure_ == ExposureMode::Auto ? ExposureMode::Fixed : ExposureMode::Auto;
-  if (in.pressed(GLFW_KEY_R)) regenerate();
-  if (in.pressed(GLFW_KEY_LEFT_BRACKET)) brush_.shrink();
-  if (in.pressed(GLFW_KEY_RIGHT_BRACKET)) brush_.grow();
-  constexpr BrushKind kKeyKinds[] = {BrushKind::Sculpt, BrushKind::Smooth, BrushKind::Flatten, BrushKind::Stamp};
+  if (in.pressed(GLFW_KEY_E))
+    exposure_ = exposure_ == ExposureMode::Auto ? ExposureMode::Fixed : ExposureMode::Auto;
+  if (in.pressed(GLFW_KEY_R))
+    regenerate();
+  if (in.pressed(GLFW_KEY_LEFT_BRACKET))
+    brush_.shrink();
+  if (in.pressed(GLFW_KEY_RIGHT_BRACKET))
+    brush_.grow();
+  constexpr BrushKind kKeyKinds[] = {BrushKind::Sculpt, BrushKind::Smooth, BrushKind::Flatten,
+                                     BrushKind::Stamp};
   for (int k = 0; k < 4; ++k)
-    if (in.pressed(GLFW_KEY_1 + k)) brush_.select(kKeyKinds[k]);
+    if (in.pressed(GLFW_KEY_1 + k))
+      brush_.select(kKeyKinds[k]);
   // Ctrl+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo (one stroke each).
   const bool ctrl = in.down(GLFW_KEY_LEFT_CONTROL) || in.down(GLFW_KEY_RIGHT_CONTROL);
   const bool shift = in.down(GLFW_KEY_LEFT_SHIFT) || in.down(GLFW_KEY_RIGHT_SHIFT);
-  if (ctrl && in.pressed(GLFW_KEY_Z)) shift ? redo() : undo();
-  if (ctrl && in.pressed(GLFW_KEY_Y)) redo();
+  if (ctrl && in.pressed(GLFW_KEY_Z))
+    shift ? redo() : undo();
+  if (ctrl && in.pressed(GLFW_KEY_Y))
+    redo();
 
   const bool live = in.cursorCaptured || options_.scriptDriven;
   if (live)
@@ -193,8 +205,9 @@ void writeDumpState(const Simulation& sim, nlohmann::json& out) {
       {"hit_distance", hit.distance},
   };
   const planet::DensityUndo& u = sim.undoHistory();
-  out["undo"] = {{"depth", u.undoDepth()}, {"redo_depth", u.redoDepth()}, {"bytes", u.bytes()},
-                 {"budget", u.budget()}, {"dropped", u.droppedStrokes()}, {"last_stroke_bytes", u.lastEntryBytes()}};
+  out["undo"] = {
+      {"depth", u.undoDepth()}, {"redo_depth", u.redoDepth()},   {"bytes", u.bytes()},
+      {"budget", u.budget()},   {"dropped", u.droppedStrokes()}, {"last_stroke_bytes", u.lastEntryBytes()}};
   out["sun"] = {{"direction", vec3Json(sim.sunDirection())}, {"toward_sun", vec3Json(sim.towardSunDir())}};
   out["ibl_bake_count"] = sim.bakeGate().bakeCount();
   out["exposure"] = {{"mode", sim.exposureMode() == ExposureMode::Auto ? "auto" : "fixed"},

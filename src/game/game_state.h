@@ -22,9 +22,9 @@ inline constexpr float kFixedExposure = 1.5f;
 enum class ExposureMode { Auto, Fixed };
 
 struct SimOptions {
-  int grid = 64;            // density samples per axis
+  int grid = 64; // density samples per axis
   std::uint64_t seed = 1;
-  bool noExposure = false;  // --noexp: start with the tonemap locked at kFixedExposure
+  bool noExposure = false; // --noexp: start with the tonemap locked at kFixedExposure
   // Mouse look and brush buttons normally apply only while the cursor is captured (the capturing
   // click must not sculpt); a headless script drives them regardless.
   bool scriptDriven = false;
@@ -45,7 +45,7 @@ struct RestoredState {
 
 class Simulation {
 public:
-  explicit Simulation(const SimOptions& options);                   // generates the planet
+  explicit Simulation(const SimOptions& options);                         // generates the planet
   Simulation(const SimOptions& options, planet::PlanetDensity&& density); // takes a prepared field
 
   // One fixed step; pass kFixedDt (the app accumulates wall time into whole steps).

@@ -5,7 +5,6 @@
 
 #include <xxhash.h>
 
-
 namespace terranaut::game {
 namespace {
 
@@ -55,6 +54,8 @@ std::uint64_t stateHash(const Simulation& sim) {
   return h.digest();
 }
 
-std::string hashHex(std::uint64_t h) { return checksumHex(h); }
+std::string hashHex(std::uint64_t h) {
+  return checksumHex(h);
+}
 
 } // namespace terranaut::game

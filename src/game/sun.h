@@ -6,14 +6,16 @@
 
 namespace terranaut::game {
 
-inline constexpr float kSunTilt = 0.45f;          // rad off the local zenith
+inline constexpr float kSunTilt = 0.45f;           // rad off the local zenith
 inline constexpr float kTangentDegenerate = 1e-3f; // |worldX projected| below this: use world Z
 inline constexpr float kIblBakeAngle = 0.02f;      // rad the toward-sun may move before a re-bake
 
 // Unit vector from the ground toward the sun for a unit local up.
 glm::vec3 towardSun(glm::vec3 up);
 // The light-travel direction the lighting pass wants: -towardSun(up).
-inline glm::vec3 sunLightDirection(glm::vec3 up) { return -towardSun(up); }
+inline glm::vec3 sunLightDirection(glm::vec3 up) {
+  return -towardSun(up);
+}
 // Angle between two unit vectors, accurate for small angles (atan2 of |a x b| and a . b).
 float angleBetween(glm::vec3 a, glm::vec3 b);
 

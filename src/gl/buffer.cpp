@@ -29,7 +29,8 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
 }
 
 void Buffer::upload(const void* data, std::size_t bytes, std::size_t offset) {
-  if (bytes) glNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+  if (bytes)
+    glNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
 void Buffer::clearToZero() {
@@ -38,7 +39,8 @@ void Buffer::clearToZero() {
 }
 
 void Buffer::read(void* out, std::size_t bytes, std::size_t offset) const {
-  if (bytes) glGetNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
+  if (bytes)
+    glGetNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), out);
 }
 
 } // namespace terranaut::gl

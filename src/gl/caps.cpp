@@ -21,7 +21,8 @@ GlCaps queryCaps() {
   c.glslVersion = str(GL_SHADING_LANGUAGE_VERSION);
   glGetIntegerv(GL_MAJOR_VERSION, &c.major);
   glGetIntegerv(GL_MINOR_VERSION, &c.minor);
-  c.software = c.renderer.find("llvmpipe") != std::string::npos || c.renderer.find("softpipe") != std::string::npos;
+  c.software =
+      c.renderer.find("llvmpipe") != std::string::npos || c.renderer.find("softpipe") != std::string::npos;
   const bool gl46 = c.major > 4 || (c.major == 4 && c.minor >= 6);
   c.spirv = gl46 || GLAD_GL_ARB_gl_spirv;
   c.anisotropic = gl46 || GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic;
@@ -31,7 +32,8 @@ GlCaps queryCaps() {
   c.bindlessTexture = GLAD_GL_ARB_bindless_texture;
   c.khrDebug = GLAD_GL_KHR_debug || c.major > 4 || (c.major == 4 && c.minor >= 3);
   c.meshShaderNV = GLAD_GL_NV_mesh_shader;
-  if (c.anisotropic) glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &c.maxAnisotropy);
+  if (c.anisotropic)
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &c.maxAnisotropy);
   glGetIntegerv(GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, &c.maxComputeInvocations);
   glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &c.maxSsboSize);
   return c;

@@ -18,20 +18,23 @@ std::string g_lastError;
 
 std::string groupPath() {
   std::string s;
-  for (const auto& g : g_groups) s += (s.empty() ? "" : "/") + g;
+  for (const auto& g : g_groups)
+    s += (s.empty() ? "" : "/") + g;
   return s.empty() ? "<none>" : s;
 }
 
 void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                           const GLchar* message, const void*) {
-  std::string msg(message, length >= 0 ? static_cast<size_t>(length) : std::char_traits<char>::length(message));
+  std::string msg(message,
+                  length >= 0 ? static_cast<size_t>(length) : std::char_traits<char>::length(message));
   std::lock_guard lock(g_mutex);
   if (type == GL_DEBUG_TYPE_PUSH_GROUP) {
     g_groups.push_back(msg);
     return;
   }
   if (type == GL_DEBUG_TYPE_POP_GROUP) {
-    if (!g_groups.empty()) g_groups.pop_back();
+    if (!g_groups.empty())
+      g_groups.pop_back();
     return;
   }
   (void)source;
@@ -48,7 +51,8 @@ void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity
 } // namespace
 
 bool installDebugOutput() {
-  if (!glDebugMessageCallback) return false;
+  if (!glDebugMessageCallback)
+    return false;
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(onMessage, nullptr);
@@ -60,8 +64,12 @@ bool installDebugOutput() {
   return true;
 }
 
-int debugErrorCount() { return g_errors.load(); }
-int debugWarningCount() { return g_warnings.load(); }
+int debugErrorCount() {
+  return g_errors.load();
+}
+int debugWarningCount() {
+  return g_warnings.load();
+}
 void resetDebugCounts() {
   g_errors = 0;
   g_warnings = 0;
@@ -72,10 +80,12 @@ std::string lastDebugError() {
 }
 
 ScopedDebugGroup::ScopedDebugGroup(std::string_view name) {
-  if (glPushDebugGroup) glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, static_cast<GLsizei>(name.size()), name.data());
+  if (glPushDebugGroup)
+    glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, static_cast<GLsizei>(name.size()), name.data());
 }
 ScopedDebugGroup::~ScopedDebugGroup() {
-  if (glPopDebugGroup) glPopDebugGroup();
+  if (glPopDebugGroup)
+    glPopDebugGroup();
 }
 
 } // namespace terranaut::gl

@@ -33,7 +33,8 @@ Sampler::Sampler(const SamplerDesc& d, std::string_view label) {
   glSamplerParameteri(id, GL_TEXTURE_WRAP_R, static_cast<GLint>(d.wrap));
   glSamplerParameteri(id, GL_TEXTURE_COMPARE_MODE, static_cast<GLint>(d.compareMode));
   glSamplerParameteri(id, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(d.compareFunc));
-  if (d.anisotropy > 1.0f && (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic))
+  if (d.anisotropy > 1.0f &&
+      (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic))
     glSamplerParameterf(id, GL_TEXTURE_MAX_ANISOTROPY, d.anisotropy);
   labelObject(GL_SAMPLER, id, label);
 }
@@ -48,7 +49,8 @@ void Framebuffer::attachColor(int index, GLuint texture, int level) {
   glNamedFramebufferTexture(id_, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(index), texture, level);
 }
 void Framebuffer::attachColorLayer(int index, GLuint texture, int level, int layer) {
-  glNamedFramebufferTextureLayer(id_, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(index), texture, level, layer);
+  glNamedFramebufferTextureLayer(id_, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(index), texture, level,
+                                 layer);
 }
 void Framebuffer::attachDepth(GLuint texture, int level) {
   glNamedFramebufferTexture(id_, GL_DEPTH_ATTACHMENT, texture, level);
@@ -94,13 +96,15 @@ Fence Fence::insert() {
   return f;
 }
 bool Fence::signaled() const {
-  if (!sync_) return true;
+  if (!sync_)
+    return true;
   GLint v = 0;
   glGetSynciv(sync_, GL_SYNC_STATUS, 1, nullptr, &v);
   return v == GL_SIGNALED;
 }
 bool Fence::wait(std::uint64_t timeoutNs) const {
-  if (!sync_) return true;
+  if (!sync_)
+    return true;
   GLenum r = glClientWaitSync(sync_, GL_SYNC_FLUSH_COMMANDS_BIT, timeoutNs);
   return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED;
 }

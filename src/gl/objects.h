@@ -10,7 +10,8 @@
 
 namespace terranaut::gl {
 
-// Generic unique-name holder; Traits supply destroy and the counter kind (gl/object_label.h). Keeps each wrapper a few lines.
+// Generic unique-name holder; Traits supply destroy and the counter kind (gl/object_label.h). Keeps each
+// wrapper a few lines.
 template <class Traits> class UniqueName {
 public:
   UniqueName() = default;
@@ -34,10 +35,22 @@ protected:
   GLuint id_ = 0;
 };
 
-struct SamplerTraits { static constexpr ObjectKind kind = ObjectKind::Sampler; static void destroy(GLuint id) { glDeleteSamplers(1, &id); } };
-struct FramebufferTraits { static constexpr ObjectKind kind = ObjectKind::Framebuffer; static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); } };
-struct QueryTraits { static constexpr ObjectKind kind = ObjectKind::Query; static void destroy(GLuint id) { glDeleteQueries(1, &id); } };
-struct VertexArrayTraits { static constexpr ObjectKind kind = ObjectKind::VertexArray; static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); } };
+struct SamplerTraits {
+  static constexpr ObjectKind kind = ObjectKind::Sampler;
+  static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
+};
+struct FramebufferTraits {
+  static constexpr ObjectKind kind = ObjectKind::Framebuffer;
+  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+};
+struct QueryTraits {
+  static constexpr ObjectKind kind = ObjectKind::Query;
+  static void destroy(GLuint id) { glDeleteQueries(1, &id); }
+};
+struct VertexArrayTraits {
+  static constexpr ObjectKind kind = ObjectKind::VertexArray;
+  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
 
 struct SamplerDesc {
   GLenum minFilter = GL_LINEAR;

@@ -178,7 +178,8 @@ Program::~Program() {
     // name (GL_INVALID_VALUE). Unbinding first means no deleted program is ever current.
     GLint current = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &current);
-    if (static_cast<GLuint>(current) == id_) glUseProgram(0);
+    if (static_cast<GLuint>(current) == id_)
+      glUseProgram(0);
     glDeleteProgram(id_);
     detail::countDestroy(ObjectKind::Program);
   }

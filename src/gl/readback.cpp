@@ -18,7 +18,8 @@ std::vector<std::uint8_t> readTextureRgba8TopFirst(GLuint texture, int width, in
                     bottomFirst.data());
   std::vector<std::uint8_t> out(bottomFirst.size());
   for (int y = 0; y < height; ++y)
-    std::memcpy(out.data() + static_cast<size_t>(y) * row, bottomFirst.data() + static_cast<size_t>(height - 1 - y) * row, row);
+    std::memcpy(out.data() + static_cast<size_t>(y) * row,
+                bottomFirst.data() + static_cast<size_t>(height - 1 - y) * row, row);
   return out;
 }
 } // namespace terranaut::gl

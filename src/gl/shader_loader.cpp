@@ -27,19 +27,24 @@ std::string ShaderLoader::read(const std::string& relPath, std::string& out, boo
   namespace fs = std::filesystem;
   notFound = false;
   const fs::path rel(relPath);
-  if (rel.empty()) return "empty path";
-  if (rel.has_root_path()) return "absolute path outside the shader directory " + root_.string();
+  if (rel.empty())
+    return "empty path";
+  if (rel.has_root_path())
+    return "absolute path outside the shader directory " + root_.string();
   for (const fs::path& part : rel)
-    if (part == "..") return "'..' leaves the shader directory " + root_.string();
+    if (part == "..")
+      return "'..' leaves the shader directory " + root_.string();
   std::error_code ec;
   const fs::path real = fs::canonical(root_ / rel, ec);
   if (ec) {
     notFound = true;
     return "not found";
   }
-  if (!under(realRoot_, real)) return "links to " + real.string() + ", outside the shader directory " + root_.string();
+  if (!under(realRoot_, real))
+    return "links to " + real.string() + ", outside the shader directory " + root_.string();
   const io::ReadOutcome r = io::readRegularFile(real, kMaxShaderBytes, out);
-  if (r.error == io::ReadError::NotFound) notFound = true;
+  if (r.error == io::ReadError::NotFound)
+    notFound = true;
   return r.ok() ? std::string() : r.problem;
 }
 
@@ -49,7 +54,8 @@ namespace {
 bool parseInclude(const std::string& line, std::string& path) {
   static const std::regex re(R"(^\s*#\s*include\s*\"([^\"]+)\"\s*(//.*)?$)");
   std::smatch m;
-  if (!std::regex_match(line, m, re)) return false;
+  if (!std::regex_match(line, m, re))
+    return false;
   path = m[1].str();
   return true;
 }
@@ -66,7 +72,8 @@ ShaderLoader::ShaderLoader(std::filesystem::path root) : root_(std::move(root)) 
   if (!std::filesystem::is_directory(root_, ec))
     throw ShaderError("shader directory not readable: " + root_.string());
   realRoot_ = std::filesystem::canonical(root_, ec);
-  if (ec) throw ShaderError("shader directory not readable: " + root_.string() + ": " + ec.message());
+  if (ec)
+    throw ShaderError("shader directory not readable: " + root_.string() + ": " + ec.message());
 }
 
 ShaderSource ShaderLoader::load(const std::string& relPath, const std::vector<std::string>& defines) const {
@@ -83,7 +90,8 @@ ShaderSource ShaderLoader::load(const std::string& relPath, const std::vector<st
   std::vector<std::string> stack{relPath};
   while (std::getline(in, line)) {
     ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     std::string inc;
     if (!versionSeen && line.find("#version") != std::string::npos) {
       versionSeen = true;
@@ -100,18 +108,21 @@ ShaderSource ShaderLoader::load(const std::string& relPath, const std::vector<st
       out.text += line + "\n";
     }
   }
-  if (!versionSeen) throw ShaderError(relPath + ":1: missing #version directive");
+  if (!versionSeen)
+    throw ShaderError(relPath + ":1: missing #version directive");
   return out;
 }
 
 void ShaderLoader::append(const std::string& relPath, const std::string& includedFrom, int includeLine,
                           ShaderSource& out, std::vector<std::string>& stack) const {
-  if (indexOf(out.files, relPath) >= 0) return; // included once per compiled shader
+  if (indexOf(out.files, relPath) >= 0)
+    return; // included once per compiled shader
   std::string text;
   bool notFound = false;
   if (std::string why = read(relPath, text, notFound); !why.empty())
-    throw ShaderError(includedFrom + ":" + std::to_string(includeLine) + ": include " +
-                      (notFound ? "not found: \"" + relPath + "\"" : "\"" + io::printable(relPath) + "\" refused: " + why));
+    throw ShaderError(
+        includedFrom + ":" + std::to_string(includeLine) + ": include " +
+        (notFound ? "not found: \"" + relPath + "\"" : "\"" + io::printable(relPath) + "\" refused: " + why));
   const int idx = static_cast<int>(out.files.size());
   out.files.push_back(relPath);
   stack.push_back(relPath);
@@ -121,9 +132,11 @@ void ShaderLoader::append(const std::string& relPath, const std::string& include
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     std::string inc;
-    if (line.find("#version") != std::string::npos && line.find("#version") == line.find_first_not_of(" \t")) {
+    if (line.find("#version") != std::string::npos &&
+        line.find("#version") == line.find_first_not_of(" \t")) {
       out.text += "\n"; // an included file's #version is dropped (keeps line numbers)
     } else if (parseInclude(line, inc)) {
       append(inc, relPath, lineNo, out, stack);

@@ -28,8 +28,8 @@ public:
   const std::filesystem::path& root() const { return root_; }
 
 private:
-  void append(const std::string& relPath, const std::string& includedFrom, int includeLine,
-              ShaderSource& out, std::vector<std::string>& stack) const;
+  void append(const std::string& relPath, const std::string& includedFrom, int includeLine, ShaderSource& out,
+              std::vector<std::string>& stack) const;
   // Reads relPath below the root into out; the problem (notFound: the file does not exist) or empty.
   std::string read(const std::string& relPath, std::string& out, bool& notFound) const;
   std::filesystem::path root_;

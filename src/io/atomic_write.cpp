@@ -16,7 +16,8 @@ namespace {
 thread_local OutputBatch* t_batch = nullptr;
 
 bool fail(std::string* error, const std::filesystem::path& path, const char* what, int err) {
-  if (error) *error = "cannot write " + path.string() + ": " + what + ": " + std::strerror(err);
+  if (error)
+    *error = "cannot write " + path.string() + ": " + what + ": " + std::strerror(err);
   return false;
 }
 
@@ -38,9 +39,11 @@ mode_t currentUmask() {
 }
 
 // Writes bytes to a fresh temporary next to path; returns its name, or empty with *error set.
-std::filesystem::path writeTemporary(const std::filesystem::path& path, std::string_view bytes, std::string* error) {
+std::filesystem::path writeTemporary(const std::filesystem::path& path, std::string_view bytes,
+                                     std::string* error) {
   if (path.empty() || path.filename().empty()) {
-    if (error) *error = "cannot write '" + path.string() + "': not a file name";
+    if (error)
+      *error = "cannot write '" + path.string() + "': not a file name";
     return {};
   }
   std::string tmpl = (path.parent_path() / ("." + path.filename().string() + ".XXXXXX")).string();
@@ -58,11 +61,14 @@ std::filesystem::path writeTemporary(const std::filesystem::path& path, std::str
   ::fchmod(fd, 0666 & ~currentUmask()); // mkstemp makes 0600; outputs get the usual permissions
   for (std::size_t done = 0; done < bytes.size();) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return abandon("write failed", n < 0 ? errno : EIO);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return abandon("write failed", n < 0 ? errno : EIO);
     done += std::size_t(n);
   }
-  if (::fsync(fd) != 0) return abandon("fsync failed", errno);
+  if (::fsync(fd) != 0)
+    return abandon("fsync failed", errno);
   if (::close(fd) != 0) {
     const int err = errno;
     ::unlink(tmpl.c_str());
@@ -76,7 +82,8 @@ std::filesystem::path writeTemporary(const std::filesystem::path& path, std::str
 
 bool writeFileAtomic(const std::filesystem::path& path, std::string_view bytes, std::string* error) {
   const std::filesystem::path tmp = writeTemporary(path, bytes, error);
-  if (tmp.empty()) return false;
+  if (tmp.empty())
+    return false;
   if (t_batch) {
     t_batch->files_.push_back({tmp, path});
     return true;
@@ -90,10 +97,13 @@ bool writeFileAtomic(const std::filesystem::path& path, std::string_view bytes, 
   return true;
 }
 
-OutputBatch::OutputBatch() : previous_(t_batch) { t_batch = this; }
+OutputBatch::OutputBatch() : previous_(t_batch) {
+  t_batch = this;
+}
 
 OutputBatch::~OutputBatch() {
-  for (const Staged& s : files_) ::unlink(s.tmp.c_str());
+  for (const Staged& s : files_)
+    ::unlink(s.tmp.c_str());
   t_batch = previous_;
 }
 
@@ -102,11 +112,13 @@ bool OutputBatch::commit(std::string* error) {
   for (std::size_t i = 0; i < files_.size(); ++i) {
     if (::rename(files_[i].tmp.c_str(), files_[i].target.c_str()) != 0) {
       const int err = errno;
-      files_.erase(files_.begin(), files_.begin() + std::ptrdiff_t(i)); // the rest is removed by the destructor
+      files_.erase(files_.begin(),
+                   files_.begin() + std::ptrdiff_t(i)); // the rest is removed by the destructor
       return fail(error, files_.front().target, "cannot rename the temporary into place", err);
     }
   }
-  for (const Staged& s : files_) syncDirectory(s.target.parent_path());
+  for (const Staged& s : files_)
+    syncDirectory(s.target.parent_path());
   files_.clear();
   return true;
 }

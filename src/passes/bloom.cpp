@@ -7,7 +7,9 @@
 namespace terranaut::passes {
 
 namespace {
-glm::ivec2 levelSize(glm::ivec2 half, int level) { return glm::max(half >> level, glm::ivec2(1)); }
+glm::ivec2 levelSize(glm::ivec2 half, int level) {
+  return glm::max(half >> level, glm::ivec2(1));
+}
 } // namespace
 
 Bloom::Bloom(const gl::ShaderLoader& loader, BloomSettings settings)
@@ -18,7 +20,8 @@ Bloom::Bloom(const gl::ShaderLoader& loader, BloomSettings settings)
 
 int Bloom::levelCount(glm::ivec2 size, int maxLevels) {
   int n = 0;
-  for (glm::ivec2 s = size / 2; n < maxLevels && std::min(s.x, s.y) >= 2; s /= 2) ++n;
+  for (glm::ivec2 s = size / 2; n < maxLevels && std::min(s.x, s.y) >= 2; s /= 2)
+    ++n;
   return std::max(n, 1);
 }
 
@@ -73,7 +76,8 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
           glBindTextureUnit(1, res.texture(d.down));
           glUniform1i(up_.uniform("uHasBase"), 1);
           for (int level = levels - 2; level >= 0; --level) {
-            if (level < levels - 2) glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+            if (level < levels - 2)
+              glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
             const bool fromDown = level == levels - 2; // the coarsest level was never accumulated
             glBindTextureUnit(0, res.texture(fromDown ? d.down : d.up));
             glUniform1f(up_.uniform("uLowLod"), static_cast<float>(level + 1));

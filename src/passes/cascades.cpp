@@ -8,7 +8,8 @@
 
 namespace terranaut::passes {
 
-std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda, int count) {
+std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDistance, float lambda,
+                                               int count) {
   std::array<float, kCascadeCount> s{};
   count = std::clamp(count, 1, kCascadeCount);
   for (int i = 0; i < count; ++i) {
@@ -21,7 +22,7 @@ std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDist
 }
 
 std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm::vec3 towardSun,
-                                                    const CascadeParams& params) {
+                                                   const CascadeParams& params) {
   const int count = std::clamp(params.count, 1, kCascadeCount);
   const auto splits = cascadeSplits(cam.nearPlane, params.shadowDistance, params.lambda, count);
   const glm::vec3 f = glm::normalize(cam.forward);

@@ -12,10 +12,10 @@ inline constexpr int kCascadeCount = 4;
 
 struct CascadeParams {
   float shadowDistance = 120.0f;
-  float lambda = 0.75f;      // 0 = uniform splits, 1 = logarithmic
-  int resolution = 1024;     // texels per side of a cascade layer
-  float casterMargin = 80.0f;// extra depth toward the sun so off-slice casters (the planet) still cast
-  int count = kCascadeCount; // active cascades (quality presets): the same distance in fewer slices
+  float lambda = 0.75f;       // 0 = uniform splits, 1 = logarithmic
+  int resolution = 1024;      // texels per side of a cascade layer
+  float casterMargin = 80.0f; // extra depth toward the sun so off-slice casters (the planet) still cast
+  int count = kCascadeCount;  // active cascades (quality presets): the same distance in fewer slices
 };
 
 struct CascadeCamera {
@@ -33,7 +33,7 @@ struct Cascade {
   float splitFar = 0.0f;
   glm::vec3 sphereCenter{0.0f};
   float sphereRadius = 0.0f;
-  float texelWorld = 0.0f;  // world size of one shadow texel
+  float texelWorld = 0.0f; // world size of one shadow texel
 };
 
 // Split distances (far end of each cascade) by the practical scheme over `count` slices; entries
@@ -43,14 +43,14 @@ std::array<float, kCascadeCount> cascadeSplits(float nearPlane, float shadowDist
 
 // towardSun: unit vector toward the sun (light travels along -towardSun).
 std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm::vec3 towardSun,
-                                                    const CascadeParams& params);
+                                                   const CascadeParams& params);
 
 // std140 mirror of the ShadowBlock in glsl/shadow/cascades.glsl (binding 1).
 struct alignas(16) ShadowUniforms {
   glm::mat4 cascadeViewProj[kCascadeCount];
   glm::vec4 splitFar;   // far distance of each cascade (view-space, along the camera forward)
   glm::vec4 texelWorld; // world size of one texel per cascade
-  glm::vec4 params;     // x = resolution, y = blend band (fraction of a cascade), z = enabled, w = cascade count
+  glm::vec4 params; // x = resolution, y = blend band (fraction of a cascade), z = enabled, w = cascade count
   glm::vec4 towardSun;
 };
 static_assert(sizeof(ShadowUniforms) == 4 * 64 + 4 * 16, "ShadowUniforms must match the std140 block");

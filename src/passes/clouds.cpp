@@ -76,8 +76,7 @@ void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towa
   u.noise = {1.0f / s.baseTile, 1.0f / s.detailTile, s.detailErosion, s.lightMarchLength};
   u.fade = {s.cameraFadeStart, s.cameraFadeEnd, s.shadowExtinctionScale, 0.0f};
   u.ambient = glm::vec4(s.ambient, 0.0f);
-  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.downscale(),
-             std::max(1, q.shadowSteps)};
+  u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.downscale(), std::max(1, q.shadowSteps)};
   if (q.shadowMapSize > 0) {
     const CloudShadowFrame f = shadowFrame(towardSun, planetRadius);
     u.shadowU = glm::vec4(f.u, 0.5f / f.extent);

@@ -28,10 +28,10 @@ class Atmosphere;
 // (shader define, texture sizes); the step counts and the shadow map size may change any frame.
 // llvmpipe: halfResolution, maxSteps <= 16, shadowMapSize 64..128.
 struct CloudQuality {
-  bool halfResolution = true; // march at ceil(w/2) x ceil(h/2), depth-aware upsample
+  bool halfResolution = true;     // march at ceil(w/2) x ceil(h/2), depth-aware upsample
   bool quarterResolution = false; // overrides halfResolution: ceil(w/4) x ceil(h/4) (quality low)
   int downscale() const { return quarterResolution ? 4 : halfResolution ? 2 : 1; }
-  int minSteps = 16;          // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
+  int minSteps = 16; // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
   int maxSteps = 64;
   int lightTaps = 2;        // taps of the march toward the sun
   int baseNoiseSize = 64;   // RGBA8 Perlin-Worley cube

@@ -47,7 +47,9 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
         glBindTextureUnit(0, res.texture(d.hdr));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buf);
         const auto& desc = res.desc(d.hdr);
-        const auto perThread = [](int n) { return (n + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread; };
+        const auto perThread = [](int n) {
+          return (n + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread;
+        };
         histogramProg_.dispatchCovering(perThread(desc.width), perThread(desc.height));
       });
 

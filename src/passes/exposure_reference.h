@@ -28,7 +28,7 @@ struct MeteringParams {
   float key = 0.5f;             // metered luminance maps to this after exposure
   float minExposure = 0.8f;     // spec §8 clamp
   float maxExposure = 2.6f;
-  float tau = 1.1f;             // adaptation time constant, seconds
+  float tau = 1.1f; // adaptation time constant, seconds
 };
 
 int luminanceBin(float r, float g, float b);

@@ -1,6 +1,7 @@
 // Renderer::buildFrame: the whole frame in one place, in execution order. Every stage takes the
 // handles it reads and returns the ones it wrote, so the order below is the data flow
-// (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL, cloud shadows -> sky + lighting -> exposure
+// (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL, cloud shadows -> sky + lighting
+// -> exposure
 // -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present.
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
@@ -27,10 +28,12 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
-  rg::TextureHandle hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
+  rg::TextureHandle hdr =
+      g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
   if (atmosphere_)
     hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
-  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, {!atmosphere_, options_.skyColor});
+  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow,
+                      {!atmosphere_, options_.skyColor});
   f.hdrLit = hdr;
   f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
 
@@ -62,7 +65,8 @@ IblData Renderer::skyIbl(rg::RenderGraph& g, const FrameInputs& in) {
   if (sky_->bakeCount() == 0) {
     h = sky_->addBakePass(g, in.towardSun, in.bakePosition);
   } else {
-    if (in.sunMovedPastGate) sky_->requestBake(in.towardSun, in.bakePosition);
+    if (in.sunMovedPastGate)
+      sky_->requestBake(in.towardSun, in.bakePosition);
     h = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
   }
   return IblData{h.irradiance, h.prefiltered, h.brdfLut, sky_->prefilteredMips()};

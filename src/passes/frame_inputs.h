@@ -80,15 +80,16 @@ struct FrameInputs {
   bool clouds = true;
   bool taa = true;
   DebugView view = DebugView::Final;
-  float time = 0.0f;         // simulation seconds (fixed-step), for animated effects
-  std::uint64_t frame = 0;   // frame index (TAA jitter, noise)
+  float time = 0.0f;       // simulation seconds (fixed-step), for animated effects
+  std::uint64_t frame = 0; // frame index (TAA jitter, noise)
   float planetRadius = 20.0f;
   // Added by the lighting passes:
-  float dt = 1.0f / 60.0f;          // fixed simulation step, for exposure adaptation (no wall clock)
+  float dt = 1.0f / 60.0f; // fixed simulation step, for exposure adaptation (no wall clock)
   glm::vec3 sunColor{1.0f, 0.96f, 0.9f};
-  float sunIntensity = 3.0f;        // sun illuminance scale (HDR units)
-  bool disableHorizonFade = false;  // flat-world default fades a sun below world y=0; Terranaut sets true (spec §8)
-  glm::vec3 bakePosition{0.0f};     // where the sky IBL is baked from (the player) when the gate opens
+  float sunIntensity = 3.0f; // sun illuminance scale (HDR units)
+  bool disableHorizonFade =
+      false; // flat-world default fades a sun below world y=0; Terranaut sets true (spec §8)
+  glm::vec3 bakePosition{0.0f}; // where the sky IBL is baked from (the player) when the gate opens
 };
 
 // std140 mirror of glsl/lib/view_uniforms.glsl (binding 0).
@@ -99,12 +100,12 @@ struct alignas(16) ViewUniforms {
   glm::mat4 invViewProj;  // jittered
   glm::mat4 prevViewProj; // previous frame's unjittered viewProj (motion vectors)
   glm::mat4 unjitteredViewProj;
-  glm::vec4 cameraPos;    // xyz, w = planet radius
-  glm::vec4 towardSun;    // xyz unit, w = sun intensity
-  glm::vec4 sunColor;     // rgb, w = unused
-  glm::vec4 viewport;     // width, height, 1/width, 1/height
-  glm::vec4 jitter;       // xy = current jitter in NDC, zw = previous
-  glm::vec4 timeFrame;    // x = time s, y = frame index, z = near plane, w = disableHorizonFade (1/0)
+  glm::vec4 cameraPos; // xyz, w = planet radius
+  glm::vec4 towardSun; // xyz unit, w = sun intensity
+  glm::vec4 sunColor;  // rgb, w = unused
+  glm::vec4 viewport;  // width, height, 1/width, 1/height
+  glm::vec4 jitter;    // xy = current jitter in NDC, zw = previous
+  glm::vec4 timeFrame; // x = time s, y = frame index, z = near plane, w = disableHorizonFade (1/0)
 };
 static_assert(sizeof(ViewUniforms) == 6 * 64 + 6 * 16, "ViewUniforms must match the std140 block");
 

@@ -8,14 +8,14 @@
 namespace terranaut::passes {
 
 struct GtaoSettings {
-  int slices = 2;              // directions per pixel (x16 rotations across the denoise window)
-  int steps = 8;               // horizon samples per side of each slice
-  float radius = 1.5f;         // world units
-  float falloff = 0.6f;        // fraction of the radius over which far samples fade out
+  int slices = 2;                 // directions per pixel (x16 rotations across the denoise window)
+  int steps = 8;                  // horizon samples per side of each slice
+  float radius = 1.5f;            // world units
+  float falloff = 0.6f;           // fraction of the radius over which far samples fade out
   float maxRadiusFraction = 0.1f; // cap on the projected radius, fraction of the render height
-  float power = 1.0f;          // visibility^power (artistic contrast; 1 = physically based)
-  float depthTolerance = 0.1f; // relative view-distance difference the filters treat as an edge
-  bool temporalNoise = false;  // rotate the noise per frame (only worth it when TAA accumulates)
+  float power = 1.0f;             // visibility^power (artistic contrast; 1 = physically based)
+  float depthTolerance = 0.1f;    // relative view-distance difference the filters treat as an edge
+  bool temporalNoise = false;     // rotate the noise per frame (only worth it when TAA accumulates)
 
   // 0 = low (1x4), 1 = medium (2x4), 2 = high (2x8, the default), 3 = ultra (3x12).
   static GtaoSettings forQuality(int quality);

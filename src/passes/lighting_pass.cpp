@@ -17,7 +17,8 @@ constexpr std::array<float, 4> kFallbackSky = {0.15f, 0.18f, 0.23f, 1.0f};
 
 gl::Texture makeConstantCube(const char* label) {
   gl::Texture t({GL_TEXTURE_CUBE_MAP, GL_RGBA16F, 1, 1, 1, 1}, label);
-  for (int face = 0; face < 6; ++face) t.upload(0, GL_RGBA, GL_FLOAT, kFallbackSky.data(), face, 1);
+  for (int face = 0; face < 6; ++face)
+    t.upload(0, GL_RGBA, GL_FLOAT, kFallbackSky.data(), face, 1);
   return t;
 }
 
@@ -33,7 +34,8 @@ gl::Texture makeApproxBrdfLut() {
       const float c0[4] = {-1.0f, -0.0275f, -0.572f, 0.022f};
       const float c1[4] = {1.0f, 0.0425f, 1.04f, -0.04f};
       float r[4];
-      for (int i = 0; i < 4; ++i) r[i] = rough * c0[i] + c1[i];
+      for (int i = 0; i < 4; ++i)
+        r[i] = rough * c0[i] + c1[i];
       const float a004 = std::fmin(r[0] * r[0], std::exp2(-9.28f * ndv)) * r[0] + r[1];
       rg[(y * kSize + x) * 2 + 0] = a004 * -1.04f + r[2];
       rg[(y * kSize + x) * 2 + 1] = a004 * 1.04f + r[3];
@@ -57,9 +59,10 @@ DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int p
     : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
                                     {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
       fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
-      fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")), fallbackLut_(makeApproxBrdfLut()),
-      noCloudShadow_(makeNoCloudShadow()),
-      noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams, "lighting.noCloudParams"}),
+      fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
+      fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),
+      noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams,
+                                    "lighting.noCloudParams"}),
       shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},
                      "lighting.shadowCompare"),
       cubeSampler_({GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "lighting.cube"),
@@ -104,7 +107,8 @@ CloudShadowData DeferredLightingPass::noCloudShadow(rg::RenderGraph& graph) cons
 
 rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
                                             const GBufferData& g, const ShadowData& shadow, const AoData& ao,
-                                            const IblData& ibl, const CloudShadowData& clouds, Params params) {
+                                            const IblData& ibl, const CloudShadowData& clouds,
+                                            Params params) {
   struct Data {
     GBufferData g;
     rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow;
@@ -129,9 +133,9 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
       [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
                                                                             rg::PassResources& res) {
         program_.use();
-        const rg::TextureHandle inputs[] = {data.g.albedo, data.g.normal, data.g.material, data.g.depth,
-                                            data.ao,       data.shadow,   data.irradiance, data.prefiltered,
-                                            data.lut};
+        const rg::TextureHandle inputs[] = {data.g.albedo,   data.g.normal,    data.g.material,
+                                            data.g.depth,    data.ao,          data.shadow,
+                                            data.irradiance, data.prefiltered, data.lut};
         for (GLuint unit = 0; unit < 9; ++unit)
           glBindTextureUnit(unit, res.texture(inputs[unit]));
         glBindSampler(4, linearSampler_.id());

@@ -8,16 +8,17 @@
 namespace terranaut::passes {
 
 PatternScene::PatternScene(const gl::ShaderLoader& loader, int width, int height)
-    : w_(width), h_(height),
-      patternProg_(gl::Program::compute(loader, "pattern/pattern.comp.glsl")),
+    : w_(width), h_(height), patternProg_(gl::Program::compute(loader, "pattern/pattern.comp.glsl")),
       triProg_(gl::Program::graphics(loader, "pattern/triangle.vert.glsl", "pattern/triangle.frag.glsl")),
       compositeProg_(gl::Program::compute(loader, "pattern/composite.comp.glsl")),
       pattern_({GL_TEXTURE_2D, GL_RGBA16F, width, height}, "pattern.background"),
       triangle_({GL_TEXTURE_2D, GL_RGBA8, width, height}, "pattern.triangle"),
-      out_({GL_TEXTURE_2D, GL_RGBA8, width, height}, "pattern.final"), fbo_("pattern.fbo"), vao_("pattern.vao") {
+      out_({GL_TEXTURE_2D, GL_RGBA8, width, height}, "pattern.final"), fbo_("pattern.fbo"),
+      vao_("pattern.vao") {
   fbo_.attachColor(0, triangle_.id());
   fbo_.setDrawBuffers({GL_COLOR_ATTACHMENT0});
-  if (!fbo_.complete()) throw std::runtime_error("pattern FBO incomplete");
+  if (!fbo_.complete())
+    throw std::runtime_error("pattern FBO incomplete");
   pattern_.setFilter(GL_NEAREST, GL_NEAREST);
   triangle_.setFilter(GL_NEAREST, GL_NEAREST);
 }

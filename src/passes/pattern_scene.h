@@ -11,7 +11,7 @@ namespace terranaut::passes {
 class PatternScene {
 public:
   PatternScene(const gl::ShaderLoader& loader, int width, int height);
-  void render();                                   // one frame into output()
+  void render();                                     // one frame into output()
   const gl::Texture& output() const { return out_; } // RGBA8, sRGB-encoded values
 
 private:

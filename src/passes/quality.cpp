@@ -102,7 +102,8 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
   std::snprintf(buf, sizeof buf, "Bloom: %d levels", s.bloom.maxLevels);
   out.emplace_back(buf);
   out.emplace_back("TAA: on (hides the cheaper effects' noise)");
-  std::snprintf(buf, sizeof buf, "Render scale: %.0f%% of the output, bilinear upsample", s.renderScale * 100.0f);
+  std::snprintf(buf, sizeof buf, "Render scale: %.0f%% of the output, bilinear upsample",
+                s.renderScale * 100.0f);
   out.emplace_back(buf);
   return out;
 }

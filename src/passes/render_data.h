@@ -74,7 +74,8 @@ struct GeometryBufferHandles {
   std::vector<Entry> entries;
   Entry* find(const GeometryDrawer* d) {
     for (Entry& e : entries)
-      if (e.drawer == d) return &e;
+      if (e.drawer == d)
+        return &e;
     return nullptr;
   }
 };
@@ -87,7 +88,7 @@ struct FrameResources {
   AoData ao;
   IblData ibl;
   CloudShadowData cloudShadow; // the clouds' sun-view map, or the lighting's no-shadow fallback
-  rg::TextureHandle hdrLit; // HDR after sky + lighting: what the exposure meters
+  rg::TextureHandle hdrLit;    // HDR after sky + lighting: what the exposure meters
   ExposureData exposure;
   rg::TextureHandle hdrScene; // after gizmo, aerial perspective and clouds: TAA's input
   rg::TextureHandle hdr;      // after TAA and bloom: the composite's input

@@ -43,13 +43,15 @@ bool hasPolygonOffsetClamp() {
 } // namespace
 
 Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOptions options)
-    : options_(options), size_(size), renderSize_(scaledSize(size, options.renderScale)), backend_(options.timing == rg::TimingMode::GpuQueries),
+    : options_(options), size_(size), renderSize_(scaledSize(size, options.renderScale)),
+      backend_(options.timing == rg::TimingMode::GpuQueries),
       runtime_(backend_, rg::RuntimeOptions{options.timing}),
       viewUbo_(gl::BufferDesc{sizeof(ViewUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.viewUbo"}),
-      shadowUbo_(gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
-      output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"), whiteAo_(makeWhite("renderer.whiteAo")),
-      shadow_(options.shadowResolution, hasPolygonOffsetClamp()), lighting_(loader, options.shadowPcfSide), exposure_(loader),
-      gizmo_(loader), composite_(loader) {
+      shadowUbo_(
+          gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
+      output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"),
+      whiteAo_(makeWhite("renderer.whiteAo")), shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
+      lighting_(loader, options.shadowPcfSide), exposure_(loader), gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
   auto progress = [&](float p, const char* label) {
     if (options.progress)
@@ -80,7 +82,8 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
 Renderer::~Renderer() = default;
 
 void Renderer::resize(glm::ivec2 size) {
-  if (size == size_) return;
+  if (size == size_)
+    return;
   size_ = size;
   renderSize_ = scaledSize(size, options_.renderScale);
   output_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output");
@@ -136,7 +139,8 @@ void Renderer::updateUniforms(const FrameInputs& in) {
   const glm::vec2 rs(renderSize_);
   u.viewport = glm::vec4(rs, 1.0f / rs);
   u.jitter = glm::vec4(jitter, glm::vec2(view_.jitter));
-  u.timeFrame = glm::vec4(in.time, static_cast<float>(in.frame), cam.nearPlane, in.disableHorizonFade ? 1.0f : 0.0f);
+  u.timeFrame =
+      glm::vec4(in.time, static_cast<float>(in.frame), cam.nearPlane, in.disableHorizonFade ? 1.0f : 0.0f);
   view_ = u;
   prevViewProj_ = unjitteredVp;
   hasPrev_ = true;
@@ -144,8 +148,8 @@ void Renderer::updateUniforms(const FrameInputs& in) {
 
   CascadeCamera cc{cam.position, cam.forward, cam.up, cam.fovY, aspect, cam.nearPlane};
   cascades_ = computeCascades(cc, in.towardSun, options_.cascades);
-  const ShadowUniforms su =
-      packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution, options_.shadows, options_.cascades.count);
+  const ShadowUniforms su = packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution,
+                                               options_.shadows, options_.cascades.count);
   shadowUbo_.upload(&su, sizeof(su));
 }
 
@@ -166,7 +170,8 @@ void Renderer::render(const FrameInputs& in) {
 }
 
 void Renderer::dumpGraph(std::ostream& out) const {
-  if (lastGraph_) lastGraph_->dumpGraphviz(out);
+  if (lastGraph_)
+    lastGraph_->dumpGraphviz(out);
 }
 
 std::vector<std::string> Renderer::lastExecutionOrder() const {

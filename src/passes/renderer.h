@@ -41,14 +41,14 @@ struct FrameFeatures {
 };
 
 struct RendererOptions {
-  int shadowResolution = 1024;   // 2048 on the NVIDIA target
-  CascadeParams cascades;        // resolution is overwritten by shadowResolution
+  int shadowResolution = 1024; // 2048 on the NVIDIA target
+  CascadeParams cascades;      // resolution is overwritten by shadowResolution
   bool shadows = true;
   glm::vec3 skyColor{0.30f, 0.36f, 0.46f}; // HDR sky when no sky pass ran (matches the fallback IBL)
-  float litViewExposure = 1.0f;  // --view lit: HDR x this, no tonemap
+  float litViewExposure = 1.0f;            // --view lit: HDR x this, no tonemap
   MeteringParams metering;
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
-  bool jitter = false; // TAA sub-pixel jitter in the projection (only with features.taa)
+  bool jitter = false;   // TAA sub-pixel jitter in the projection (only with features.taa)
   int shadowPcfSide = 4; // PCF kernel side (quality presets: 2 on low)
   // Internal resolution / output resolution: every pass runs at renderSize(), the composite upsamples
   // to size() (bilinear) and the HUD draws at size(). Below 1 on llvmpipe's low preset (quality.cpp).
@@ -58,7 +58,7 @@ struct RendererOptions {
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
   float atmosphereHeight = 12.0f;
   float atmosphereEarthKm = kEarthAtmosphereKm; // the Earth altitude mapped onto atmosphereHeight
-  float skyBakeExposure = 0.7f; // DynamicSky panorama exposure
+  float skyBakeExposure = 0.7f;                 // DynamicSky panorama exposure
   AtmosphereQuality atmosphereQuality;
   DynamicSkyQuality skyQuality;
   GtaoSettings gtao;

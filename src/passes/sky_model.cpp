@@ -52,7 +52,8 @@ bool raySphere(glm::vec3 ro, glm::vec3 rd, float radius, float& t0, float& t1) {
   const float b = glm::dot(ro, rd);
   const float c = glm::dot(ro, ro) - radius * radius;
   const float disc = b * b - c;
-  if (disc < 0.0f) return false;
+  if (disc < 0.0f)
+    return false;
   const float q = std::sqrt(disc);
   t0 = -b - q;
   t1 = -b + q;
@@ -62,8 +63,10 @@ bool raySphere(glm::vec3 ro, glm::vec3 rd, float radius, float& t0, float& t1) {
 glm::vec3 transmittanceToTop(const AtmosphereSettings& s, glm::vec3 p, glm::vec3 dir, int steps) {
   const float top = s.bottomRadius + s.atmosphereHeight;
   float g0 = 0, g1 = 0, t0 = 0, t1 = 0;
-  if (raySphere(p, dir, s.bottomRadius, g0, g1) && g0 > 0.0f) return glm::vec3(0.0f);
-  if (!raySphere(p, dir, top, t0, t1) || t1 <= 0.0f) return glm::vec3(1.0f);
+  if (raySphere(p, dir, s.bottomRadius, g0, g1) && g0 > 0.0f)
+    return glm::vec3(0.0f);
+  if (!raySphere(p, dir, top, t0, t1) || t1 <= 0.0f)
+    return glm::vec3(1.0f);
   const float start = std::max(t0, 0.0f);
   const float dt = (t1 - start) / static_cast<float>(steps);
   glm::vec3 depth(0.0f);

@@ -8,8 +8,8 @@ namespace terranaut::passes {
 
 // Physical description in world units. Scattering/absorption coefficients are per world unit.
 struct AtmosphereSettings {
-  float bottomRadius = 20.0f;      // planet radius (world units)
-  float atmosphereHeight = 12.0f;  // top of the atmosphere above bottomRadius
+  float bottomRadius = 20.0f;     // planet radius (world units)
+  float atmosphereHeight = 12.0f; // top of the atmosphere above bottomRadius
   glm::vec3 rayleighScattering{0.0f};
   float rayleighScaleHeight = 0.0f; // density exp(-h / H)
   glm::vec3 mieScattering{0.0f};
@@ -20,12 +20,12 @@ struct AtmosphereSettings {
   float ozoneCenter = 0.0f;
   float ozoneHalfWidth = 0.0f;
   glm::vec3 groundAlbedo{0.25f};
-  glm::vec3 sunIlluminance{3.0f};  // top-of-atmosphere illuminance (linear HDR units)
+  glm::vec3 sunIlluminance{3.0f}; // top-of-atmosphere illuminance (linear HDR units)
   float multipleScatteringFactor = 1.0f;
   float sunAngularRadius = 0.0093f; // rad, twice the real sun so it reads at game FOVs
   float sunDiskScale = 1.0f;        // 1 = physical radiance E / solid angle
   float starBrightness = 0.6f;
-  float starSkyCutoff = 0.004f;     // stars fade out once the sky luminance reaches this
+  float starSkyCutoff = 0.004f; // stars fade out once the sky luminance reaches this
 };
 
 // Hillaire 2020 / Bruneton Earth coefficients with altitudes rescaled so that the lowest
@@ -42,14 +42,14 @@ AtmosphereSettings earthLikeAtmosphere(float planetRadius, float atmosphereHeigh
 
 // std140 mirror of AtmosphereBlock (glsl/lib/atmosphere.glsl, binding kAtmosphereUboBinding).
 struct alignas(16) AtmosphereGpu {
-  glm::vec4 radii;      // x bottom, y top, z sun angular radius, w sun disk scale
-  glm::vec4 rayleigh;   // rgb scattering, w scale height
-  glm::vec4 mie;        // rgb scattering, w scale height
-  glm::vec4 mieExt;     // rgb extinction, w phase g
-  glm::vec4 ozone;      // rgb absorption, w centre altitude
-  glm::vec4 ground;     // rgb albedo, w ozone half width
-  glm::vec4 sun;        // rgb top-of-atmosphere illuminance, w multiple-scattering factor
-  glm::vec4 stars;      // x brightness, y sky cutoff, zw unused
+  glm::vec4 radii;    // x bottom, y top, z sun angular radius, w sun disk scale
+  glm::vec4 rayleigh; // rgb scattering, w scale height
+  glm::vec4 mie;      // rgb scattering, w scale height
+  glm::vec4 mieExt;   // rgb extinction, w phase g
+  glm::vec4 ozone;    // rgb absorption, w centre altitude
+  glm::vec4 ground;   // rgb albedo, w ozone half width
+  glm::vec4 sun;      // rgb top-of-atmosphere illuminance, w multiple-scattering factor
+  glm::vec4 stars;    // x brightness, y sky cutoff, zw unused
 };
 static_assert(sizeof(AtmosphereGpu) == 8 * 16, "AtmosphereGpu must match the std140 block");
 inline constexpr unsigned kAtmosphereUboBinding = 2;
@@ -57,8 +57,8 @@ inline constexpr unsigned kAtmosphereUboBinding = 2;
 AtmosphereGpu packAtmosphere(const AtmosphereSettings& s);
 
 struct MediumSample {
-  glm::vec3 scattering;  // Rayleigh + Mie
-  glm::vec3 extinction;  // scattering + Mie absorption + ozone
+  glm::vec3 scattering; // Rayleigh + Mie
+  glm::vec3 extinction; // scattering + Mie absorption + ozone
 };
 MediumSample sampleMedium(const AtmosphereSettings& s, float altitude);
 

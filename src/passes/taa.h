@@ -11,9 +11,9 @@
 namespace terranaut::passes {
 
 struct TaaSettings {
-  float blend = 0.1f;  // weight of the current frame
-  float gamma = 1.0f;  // variance clip box half-size, in standard deviations
-  bool clip = true;    // off only to demonstrate ghosting in tests
+  float blend = 0.1f; // weight of the current frame
+  float gamma = 1.0f; // variance clip box half-size, in standard deviations
+  bool clip = true;   // off only to demonstrate ghosting in tests
 };
 
 class Taa {

@@ -34,7 +34,8 @@ void TestSphereDrawer::drawShadow(const glm::mat4& lightViewProj, int /*cascade*
 
 std::uint64_t TestSphereDrawer::triangleCount() const {
   std::uint64_t n = 0;
-  for (const TestSphere& s : spheres_) n += static_cast<std::uint64_t>(s.segments.x) * s.segments.y * 2;
+  for (const TestSphere& s : spheres_)
+    n += static_cast<std::uint64_t>(s.segments.x) * s.segments.y * 2;
   return n;
 }
 

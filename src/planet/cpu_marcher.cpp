@@ -12,8 +12,10 @@ namespace {
 struct GridAccess {
   const DensityGrid& g;
   float at(int x, int y, int z) const {
-    return g.data[static_cast<std::size_t>(x) +
-                  static_cast<std::size_t>(g.n) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(g.n) * static_cast<std::size_t>(z))];
+    return g
+        .data[static_cast<std::size_t>(x) +
+              static_cast<std::size_t>(g.n) * (static_cast<std::size_t>(y) +
+                                               static_cast<std::size_t>(g.n) * static_cast<std::size_t>(z))];
   }
   // Central differences inside, one-sided at the border (mirrored by gradientAt() in march.comp.glsl).
   float axisDiff(int x, int y, int z, int axis) const {
@@ -35,7 +37,8 @@ struct GridAccess {
     return {axisDiff(x, y, z, 0), axisDiff(x, y, z, 1), axisDiff(x, y, z, 2)};
   }
   glm::vec3 worldOf(int x, int y, int z) const {
-    return g.origin + glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)) * g.cellSize;
+    return g.origin +
+           glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)) * g.cellSize;
   }
 };
 
@@ -43,7 +46,8 @@ int cubeIndexAt(const GridAccess& a, int x, int y, int z, float d[8]) {
   int cube = 0;
   for (int c = 0; c < 8; ++c) {
     d[c] = a.at(x + kCornerOffsets[c][0], y + kCornerOffsets[c][1], z + kCornerOffsets[c][2]);
-    if (d[c] < 0.0f) cube |= 1 << c;
+    if (d[c] < 0.0f)
+      cube |= 1 << c;
   }
   return cube;
 }
@@ -63,12 +67,16 @@ void marchCubes(const DensityGrid& grid, std::vector<MeshVertex>& out) {
       for (int x = 0; x + 1 < grid.n; ++x) {
         const int cube = cubeIndexAt(a, x, y, z, d);
         const int edges = kEdgeTable[cube];
-        if (edges == 0) continue;
+        if (edges == 0)
+          continue;
         for (int e = 0; e < 12; ++e) {
-          if (!(edges & (1 << e))) continue;
+          if (!(edges & (1 << e)))
+            continue;
           const int c0 = kEdgeCorners[e][0], c1 = kEdgeCorners[e][1];
-          const glm::ivec3 i0 = glm::ivec3(x, y, z) + glm::ivec3(kCornerOffsets[c0][0], kCornerOffsets[c0][1], kCornerOffsets[c0][2]);
-          const glm::ivec3 i1 = glm::ivec3(x, y, z) + glm::ivec3(kCornerOffsets[c1][0], kCornerOffsets[c1][1], kCornerOffsets[c1][2]);
+          const glm::ivec3 i0 = glm::ivec3(x, y, z) + glm::ivec3(kCornerOffsets[c0][0], kCornerOffsets[c0][1],
+                                                                 kCornerOffsets[c0][2]);
+          const glm::ivec3 i1 = glm::ivec3(x, y, z) + glm::ivec3(kCornerOffsets[c1][0], kCornerOffsets[c1][1],
+                                                                 kCornerOffsets[c1][2]);
           const float d0 = d[c0], d1 = d[c1];
           const float t = d0 == d1 ? 0.5f : d0 / (d0 - d1);
           const glm::vec3 p = glm::mix(a.worldOf(i0.x, i0.y, i0.z), a.worldOf(i1.x, i1.y, i1.z), t);
@@ -105,7 +113,8 @@ std::size_t countTriangles(const DensityGrid& grid) {
   std::size_t total = 0;
   for (int z = 0; z + 1 < grid.n; ++z)
     for (int y = 0; y + 1 < grid.n; ++y)
-      for (int x = 0; x + 1 < grid.n; ++x) total += static_cast<std::size_t>(triangleCount(cubeIndexAt(a, x, y, z, d)));
+      for (int x = 0; x + 1 < grid.n; ++x)
+        total += static_cast<std::size_t>(triangleCount(cubeIndexAt(a, x, y, z, d)));
   return total;
 }
 

@@ -22,7 +22,8 @@ struct KeyHash {
 };
 
 Key quantise(glm::vec3 p, float quantum) {
-  return {static_cast<std::int64_t>(std::llround(p.x / quantum)), static_cast<std::int64_t>(std::llround(p.y / quantum)),
+  return {static_cast<std::int64_t>(std::llround(p.x / quantum)),
+          static_cast<std::int64_t>(std::llround(p.y / quantum)),
           static_cast<std::int64_t>(std::llround(p.z / quantum))};
 }
 
@@ -33,10 +34,12 @@ struct PointIndex {
   const std::vector<MeshVertex>& points;
   PointIndex(const std::vector<MeshVertex>& pts, float tol) : cell(tol), points(pts) {
     buckets.reserve(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) buckets[bucketOf(glm::vec3(pts[i].position))].push_back(i);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      buckets[bucketOf(glm::vec3(pts[i].position))].push_back(i);
   }
   Key bucketOf(glm::vec3 p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x / cell)), static_cast<std::int64_t>(std::floor(p.y / cell)),
+    return {static_cast<std::int64_t>(std::floor(p.x / cell)),
+            static_cast<std::int64_t>(std::floor(p.y / cell)),
             static_cast<std::int64_t>(std::floor(p.z / cell))};
   }
   // Index of the nearest point within tol, or SIZE_MAX.
@@ -48,7 +51,8 @@ struct PointIndex {
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dx = -1; dx <= 1; ++dx) {
           auto it = buckets.find({b.x + dx, b.y + dy, b.z + dz});
-          if (it == buckets.end()) continue;
+          if (it == buckets.end())
+            continue;
           for (std::size_t i : it->second) {
             const glm::vec3 d = glm::vec3(points[i].position) - p;
             const float d2 = glm::dot(d, d);
@@ -72,8 +76,10 @@ WeldedMesh weldVertices(const std::vector<MeshVertex>& soup, float quantum) {
   for (std::size_t v = 0; v + 2 < soup.size(); v += 3) {
     for (int k = 0; k < 3; ++k) {
       const glm::vec3 p(soup[v + k].position);
-      auto [it, inserted] = ids.try_emplace(quantise(p, quantum), static_cast<std::uint32_t>(mesh.positions.size()));
-      if (inserted) mesh.positions.push_back(p);
+      auto [it, inserted] =
+          ids.try_emplace(quantise(p, quantum), static_cast<std::uint32_t>(mesh.positions.size()));
+      if (inserted)
+        mesh.positions.push_back(p);
       tri[k] = it->second;
     }
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
@@ -105,9 +111,12 @@ ClosednessReport checkClosed(const WeldedMesh& mesh) {
   ClosednessReport r;
   r.edges = uses.size();
   for (const auto& [key, u] : uses) {
-    if (u.count == 1) ++r.boundaryEdges;
-    if (u.count > 2) ++r.nonManifoldEdges;
-    if (u.count == 2 && u.direction != 0) ++r.sameDirectionEdges;
+    if (u.count == 1)
+      ++r.boundaryEdges;
+    if (u.count > 2)
+      ++r.nonManifoldEdges;
+    if (u.count == 2 && u.direction != 0)
+      ++r.sameDirectionEdges;
   }
   r.closed = r.boundaryEdges == 0 && r.nonManifoldEdges == 0 && !mesh.indices.empty();
   r.consistent = r.closed && r.sameDirectionEdges == 0;
@@ -130,7 +139,8 @@ SoupComparison compareSoups(const std::vector<MeshVertex>& a, const std::vector<
     c.maxNormalDelta = std::max(c.maxNormalDelta, glm::length(glm::vec3(v.normal) - glm::vec3(b[j].normal)));
   }
   for (const MeshVertex& v : b) {
-    if (indexA.nearest(glm::vec3(v.position), tol) == SIZE_MAX) ++c.unmatchedB;
+    if (indexA.nearest(glm::vec3(v.position), tol) == SIZE_MAX)
+      ++c.unmatchedB;
   }
   return c;
 }

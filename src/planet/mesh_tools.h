@@ -21,8 +21,8 @@ struct WeldedMesh {
 WeldedMesh weldVertices(const std::vector<MeshVertex>& soup, float quantum);
 
 struct ClosednessReport {
-  bool closed = false;       // every undirected edge used by exactly two triangles
-  bool consistent = false;   // ...and those two traverse it in opposite directions (orientable, coherent)
+  bool closed = false;     // every undirected edge used by exactly two triangles
+  bool consistent = false; // ...and those two traverse it in opposite directions (orientable, coherent)
   std::size_t edges = 0;
   std::size_t boundaryEdges = 0;    // used once
   std::size_t nonManifoldEdges = 0; // used three or more times

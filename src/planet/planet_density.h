@@ -21,7 +21,9 @@ inline constexpr std::uint32_t kGeneratorVersion = 1;
 
 // The grid a run starts with unless --grid says otherwise: 64 on a software renderer (llvmpipe remeshes
 // on two CPU cores), 128 on a hardware GPU. requested > 0 wins.
-inline int resolveGrid(int requested, bool softwareRenderer) { return requested > 0 ? requested : softwareRenderer ? 64 : 128; }
+inline int resolveGrid(int requested, bool softwareRenderer) {
+  return requested > 0 ? requested : softwareRenderer ? 64 : 128;
+}
 
 // Integer box of sample indices, inclusive min, exclusive max. Empty when any max <= min.
 struct DirtyBox {
@@ -72,10 +74,12 @@ public:
   bool isDirty() const { return !dirty_.empty(); }
   void clearDirty() { dirty_ = {}; }
   void markAllDirty() { dirty_ = {glm::ivec3(0), glm::ivec3(n_)}; }
-  // Grows the dirty box by box (clamped to the grid): for kernels outside this class (planet/brushes.h, undo).
+  // Grows the dirty box by box (clamped to the grid): for kernels outside this class (planet/brushes.h,
+  // undo).
   void markDirty(const DirtyBox& box) {
     const DirtyBox b{glm::max(box.min, glm::ivec3(0)), glm::min(box.max, glm::ivec3(n_))};
-    if (b.empty()) return;
+    if (b.empty())
+      return;
     dirty_ = dirty_.empty() ? b : DirtyBox{glm::min(dirty_.min, b.min), glm::max(dirty_.max, b.max)};
   }
   std::uint64_t seed() const { return seed_; }

@@ -39,15 +39,21 @@ EGLContext makeCoreContext(EGLDisplay dpy, bool debug, std::string& why) {
   EGLConfig config = EGL_NO_CONFIG_KHR;
   const EGLint cfgAttrs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLint n = 0;
-  if (eglChooseConfig(dpy, cfgAttrs, &config, 1, &n) != EGL_TRUE || n == 0) config = EGL_NO_CONFIG_KHR;
+  if (eglChooseConfig(dpy, cfgAttrs, &config, 1, &n) != EGL_TRUE || n == 0)
+    config = EGL_NO_CONFIG_KHR;
   for (int minor : {6, 5}) {
-    const EGLint attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                            EGL_CONTEXT_MINOR_VERSION, minor,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                            EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE,
+    const EGLint attrs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                            4,
+                            EGL_CONTEXT_MINOR_VERSION,
+                            minor,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                            EGL_CONTEXT_OPENGL_DEBUG,
+                            debug ? EGL_TRUE : EGL_FALSE,
                             EGL_NONE};
     EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, attrs);
-    if (ctx != EGL_NO_CONTEXT) return ctx;
+    if (ctx != EGL_NO_CONTEXT)
+      return ctx;
   }
   why += "no GL 4.6 or 4.5 core context (eglCreateContext error 0x" + std::to_string(eglGetError()) + "); ";
   return EGL_NO_CONTEXT;
@@ -66,14 +72,16 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay dpy, const ContextRequest& req,
   }
   EGLContext ctx = makeCoreContext(dpy, req.debug, why);
   if (ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
-    if (ctx != EGL_NO_CONTEXT) eglDestroyContext(dpy, ctx);
+    if (ctx != EGL_NO_CONTEXT)
+      eglDestroyContext(dpy, ctx);
     eglTerminate(dpy);
     why += what + ": could not make a core context current; ";
     return nullptr;
   }
   auto c = std::make_unique<EglContext>(dpy, ctx, req.size, what);
   std::string glWhy;
-  if (!detail::loadGl(reinterpret_cast<void* (*)(const char*)>(eglGetProcAddress), c->major, c->minor, glWhy)) {
+  if (!detail::loadGl(reinterpret_cast<void* (*)(const char*)>(eglGetProcAddress), c->major, c->minor,
+                      glWhy)) {
     why += what + ": " + glWhy + "; ";
     return nullptr;
   }
@@ -97,7 +105,8 @@ std::unique_ptr<GlContext> createEglContext(const ContextRequest& req, std::stri
     if (queryDevices(16, devices, &count) && count > 0) {
       for (EGLint i = 0; i < count; ++i) {
         EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-        if (auto c = tryDisplay(dpy, req, "device platform #" + std::to_string(i), why)) return c;
+        if (auto c = tryDisplay(dpy, req, "device platform #" + std::to_string(i), why))
+          return c;
       }
     } else {
       why += "eglQueryDevicesEXT found no device; ";
@@ -106,7 +115,8 @@ std::unique_ptr<GlContext> createEglContext(const ContextRequest& req, std::stri
     why += "EGL_EXT_device_enumeration missing; ";
   }
   EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (auto c = tryDisplay(dpy, req, "surfaceless platform", why)) return c;
+  if (auto c = tryDisplay(dpy, req, "surfaceless platform", why))
+    return c;
   return nullptr;
 }
 } // namespace detail

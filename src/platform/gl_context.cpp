@@ -11,10 +11,14 @@ namespace terranaut::platform {
 
 const char* backendName(Backend b) {
   switch (b) {
-  case Backend::Auto: return "auto";
-  case Backend::Glfw: return "glfw";
-  case Backend::Egl: return "egl";
-  case Backend::OSMesa: return "osmesa";
+  case Backend::Auto:
+    return "auto";
+  case Backend::Glfw:
+    return "glfw";
+  case Backend::Egl:
+    return "egl";
+  case Backend::OSMesa:
+    return "osmesa";
   }
   return "?";
 }
@@ -47,7 +51,8 @@ bool loadGl(void* (*loader)(const char*), int& major, int& minor, std::string& w
 std::unique_ptr<GlContext> createContext(const ContextRequest& req, ContextError& err) {
   std::vector<Backend> order;
   if (req.backend == Backend::Auto) {
-    if (displayAvailable() && !req.headless) order.push_back(Backend::Glfw);
+    if (displayAvailable() && !req.headless)
+      order.push_back(Backend::Glfw);
     order.push_back(Backend::Egl);
     order.push_back(Backend::OSMesa);
   } else {
@@ -58,12 +63,20 @@ std::unique_ptr<GlContext> createContext(const ContextRequest& req, ContextError
     std::string why;
     std::unique_ptr<GlContext> ctx;
     switch (b) {
-    case Backend::Glfw: ctx = detail::createGlfwContext(req, why); break;
-    case Backend::Egl: ctx = detail::createEglContext(req, why); break;
-    case Backend::OSMesa: ctx = detail::createOSMesaContext(req, why); break;
-    case Backend::Auto: break;
+    case Backend::Glfw:
+      ctx = detail::createGlfwContext(req, why);
+      break;
+    case Backend::Egl:
+      ctx = detail::createEglContext(req, why);
+      break;
+    case Backend::OSMesa:
+      ctx = detail::createOSMesaContext(req, why);
+      break;
+    case Backend::Auto:
+      break;
     }
-    if (ctx) return ctx;
+    if (ctx)
+      return ctx;
     std::string line = std::string("terranaut: backend ") + backendName(b) + " failed: " + why;
     std::fprintf(stderr, "%s%s\n", line.c_str(), b != order.back() ? " (trying the next)" : "");
     err.message += (err.message.empty() ? "" : "\n") + line;

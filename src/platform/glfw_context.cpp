@@ -30,7 +30,9 @@ private:
 };
 
 std::string g_glfwError;
-void onGlfwError(int, const char* desc) { g_glfwError = desc ? desc : "?"; }
+void onGlfwError(int, const char* desc) {
+  g_glfwError = desc ? desc : "?";
+}
 
 } // namespace
 
@@ -51,7 +53,8 @@ std::unique_ptr<GlContext> createGlfwContext(const ContextRequest& req, std::str
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, req.debug ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
-    if ((win = glfwCreateWindow(req.size.x, req.size.y, req.title.c_str(), nullptr, nullptr))) break;
+    if ((win = glfwCreateWindow(req.size.x, req.size.y, req.title.c_str(), nullptr, nullptr)))
+      break;
   }
   if (!win) {
     why = "no GL 4.6 or 4.5 core window: " + g_glfwError;
@@ -61,7 +64,8 @@ std::unique_ptr<GlContext> createGlfwContext(const ContextRequest& req, std::str
   glfwMakeContextCurrent(win);
   glfwSwapInterval(1);
   auto c = std::make_unique<GlfwContext>(win);
-  if (!loadGl(reinterpret_cast<void* (*)(const char*)>(glfwGetProcAddress), c->major, c->minor, why)) return nullptr;
+  if (!loadGl(reinterpret_cast<void* (*)(const char*)>(glfwGetProcAddress), c->major, c->minor, why))
+    return nullptr;
   return c;
 }
 } // namespace detail

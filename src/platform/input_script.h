@@ -28,17 +28,17 @@ enum class ScriptEventType { Key, Mouse, Button, Wheel };
 struct ScriptEvent {
   std::uint64_t frame = 0;
   ScriptEventType type = ScriptEventType::Key;
-  int key = 0;                             // Key: GLFW_KEY_* code
-  MouseButton button = MouseButton::Left;  // Button
-  bool down = false;                       // Key, Button
-  glm::vec2 delta{0.0f};                   // Mouse
-  float wheel = 0.0f;                      // Wheel
-  int line = 0;                            // 1-based source line, for messages
+  int key = 0;                            // Key: GLFW_KEY_* code
+  MouseButton button = MouseButton::Left; // Button
+  bool down = false;                      // Key, Button
+  glm::vec2 delta{0.0f};                  // Mouse
+  float wheel = 0.0f;                     // Wheel
+  int line = 0;                           // 1-based source line, for messages
 };
 
 struct InputScript {
-  std::string source;               // file name (or label) used in messages
-  std::vector<ScriptEvent> events;  // sorted stably by frame
+  std::string source;              // file name (or label) used in messages
+  std::vector<ScriptEvent> events; // sorted stably by frame
   std::uint64_t lastFrame() const { return events.empty() ? 0 : events.back().frame; }
 };
 

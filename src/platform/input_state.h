@@ -28,14 +28,18 @@ struct InputState {
   bool button(MouseButton b) const { return buttonDown[static_cast<int>(b)]; }
 
   void setKey(int key, bool isDown) {
-    if (key < 0 || key >= kMaxKeys) return;
-    if (isDown && !keysDown[key]) keysPressed[key] = true;
-    if (!isDown && keysDown[key]) keysReleased[key] = true;
+    if (key < 0 || key >= kMaxKeys)
+      return;
+    if (isDown && !keysDown[key])
+      keysPressed[key] = true;
+    if (!isDown && keysDown[key])
+      keysReleased[key] = true;
     keysDown[key] = isDown;
   }
   void setButton(MouseButton b, bool isDown) {
     int i = static_cast<int>(b);
-    if (isDown && !buttonDown[i]) buttonPressed[i] = true;
+    if (isDown && !buttonDown[i])
+      buttonPressed[i] = true;
     buttonDown[i] = isDown;
   }
   // Called after the simulation consumed a frame: edges and deltas reset, held state stays.

@@ -21,7 +21,9 @@ constexpr int kFormat = 0x22, kRgba = 0x1908, kDepthBits = 0x30, kStencilBits = 
 constexpr unsigned kUnsignedByte = 0x1401;
 
 GetProcFn g_getProc = nullptr;
-void* getProc(const char* name) { return g_getProc(name); }
+void* getProc(const char* name) {
+  return g_getProc(name);
+}
 
 class OSMesaContext final : public GlContext {
 public:
@@ -50,7 +52,8 @@ namespace detail {
 std::unique_ptr<GlContext> createOSMesaContext(const ContextRequest& req, std::string& why) {
   void* lib = nullptr;
   for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
-    if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL)))
+      break;
   }
   if (!lib) {
     why = std::string("libOSMesa.so.8 not found (") + dlerror() + "); install libosmesa6";
@@ -66,9 +69,10 @@ std::unique_ptr<GlContext> createOSMesaContext(const ContextRequest& req, std::s
   }
   OSMesaContextHandle ctx = nullptr;
   for (int minor : {6, 5}) {
-    const int attrs[] = {kFormat, kRgba, kDepthBits, 24, kStencilBits, 8, kProfile, kCoreProfile,
-                         kMajor, 4, kMinor, minor, 0};
-    if ((ctx = create(attrs, nullptr))) break;
+    const int attrs[] = {kFormat,      kRgba,  kDepthBits, 24,     kStencilBits, 8, kProfile,
+                         kCoreProfile, kMajor, 4,          kMinor, minor,        0};
+    if ((ctx = create(attrs, nullptr)))
+      break;
   }
   if (!ctx) {
     why = "OSMesaCreateContextAttribs gave no GL 4.6 or 4.5 core context";

@@ -46,11 +46,14 @@ namespace {
 GLbitfield readAfterShaderStore(Usage before, Usage after) {
   if (before == Usage::StorageWrite) {
     switch (after) {
-    case Usage::Sampled: return GL_TEXTURE_FETCH_BARRIER_BIT;
+    case Usage::Sampled:
+      return GL_TEXTURE_FETCH_BARRIER_BIT;
     case Usage::StorageRead:
-    case Usage::StorageWrite: return GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
+    case Usage::StorageWrite:
+      return GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
     case Usage::ColorAttachment:
-    case Usage::DepthAttachment: return GL_FRAMEBUFFER_BARRIER_BIT;
+    case Usage::DepthAttachment:
+      return GL_FRAMEBUFFER_BARRIER_BIT;
     case Usage::TransferRead:
     case Usage::TransferWrite:
       return GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT;
@@ -58,21 +61,26 @@ GLbitfield readAfterShaderStore(Usage before, Usage after) {
       return GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT;
     case Usage::Present:
       return GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT;
-    default: return 0;
+    default:
+      return 0;
     }
   }
   if (before == Usage::SsboWrite) {
     switch (after) {
     case Usage::SsboRead:
     case Usage::SsboWrite:
-    case Usage::VertexPull: return GL_SHADER_STORAGE_BARRIER_BIT;
-    case Usage::IndirectArgs: return GL_COMMAND_BARRIER_BIT;
-    case Usage::Uniform: return GL_UNIFORM_BARRIER_BIT;
+    case Usage::VertexPull:
+      return GL_SHADER_STORAGE_BARRIER_BIT;
+    case Usage::IndirectArgs:
+      return GL_COMMAND_BARRIER_BIT;
+    case Usage::Uniform:
+      return GL_UNIFORM_BARRIER_BIT;
     case Usage::TransferRead:
     case Usage::TransferWrite:
     case Usage::HostRead:
       return GL_BUFFER_UPDATE_BARRIER_BIT;
-    default: return 0;
+    default:
+      return 0;
     }
   }
   return 0;
@@ -91,8 +99,10 @@ GLbitfield barrierBits(Usage before, Usage after, ResourceKind kind) {
   if (!usageFits(before, kind) || !usageFits(after, kind))
     return 0; // different resources by construction
   GLbitfield bits = readAfterShaderStore(before, after);
-  if (after == Usage::StorageWrite) bits |= GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
-  if (after == Usage::SsboWrite) bits |= GL_SHADER_STORAGE_BARRIER_BIT;
+  if (after == Usage::StorageWrite)
+    bits |= GL_SHADER_IMAGE_ACCESS_BARRIER_BIT;
+  if (after == Usage::SsboWrite)
+    bits |= GL_SHADER_STORAGE_BARRIER_BIT;
   return bits;
 }
 
@@ -102,16 +112,26 @@ GLbitfield barrierBits(Usage before, Usage after) {
 
 std::string_view toString(Usage u) {
   switch (u) {
-  case Usage::Sampled: return "Sampled";
-  case Usage::StorageRead: return "StorageRead";
-  case Usage::StorageWrite: return "StorageWrite";
-  case Usage::ColorAttachment: return "ColorAttachment";
-  case Usage::DepthAttachment: return "DepthAttachment";
-  case Usage::SsboRead: return "SsboRead";
-  case Usage::SsboWrite: return "SsboWrite";
-  case Usage::Uniform: return "Uniform";
-  case Usage::IndirectArgs: return "IndirectArgs";
-  case Usage::VertexPull: return "VertexPull";
+  case Usage::Sampled:
+    return "Sampled";
+  case Usage::StorageRead:
+    return "StorageRead";
+  case Usage::StorageWrite:
+    return "StorageWrite";
+  case Usage::ColorAttachment:
+    return "ColorAttachment";
+  case Usage::DepthAttachment:
+    return "DepthAttachment";
+  case Usage::SsboRead:
+    return "SsboRead";
+  case Usage::SsboWrite:
+    return "SsboWrite";
+  case Usage::Uniform:
+    return "Uniform";
+  case Usage::IndirectArgs:
+    return "IndirectArgs";
+  case Usage::VertexPull:
+    return "VertexPull";
   case Usage::TransferRead:
     return "TransferRead";
   case Usage::TransferWrite:
@@ -146,7 +166,8 @@ std::string barrierBitsToString(GLbitfield bits) {
   std::string out;
   for (const auto& n : kNames) {
     if (bits & n.bit) {
-      if (!out.empty()) out += " | ";
+      if (!out.empty())
+        out += " | ";
       out += n.name;
     }
   }

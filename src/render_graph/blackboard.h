@@ -29,11 +29,13 @@ public:
     return it == entries_.end() ? nullptr : std::any_cast<T>(&it->second);
   }
   template <class T> T& get() {
-    if (T* t = tryGet<T>()) return *t;
+    if (T* t = tryGet<T>())
+      return *t;
     throw RenderGraphError(std::string("Blackboard: no entry of type ") + typeid(T).name());
   }
   template <class T> const T& get() const {
-    if (const T* t = tryGet<T>()) return *t;
+    if (const T* t = tryGet<T>())
+      return *t;
     throw RenderGraphError(std::string("Blackboard: no entry of type ") + typeid(T).name());
   }
   void clear() { entries_.clear(); }

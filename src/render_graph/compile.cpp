@@ -16,10 +16,12 @@ constexpr std::size_t kMaxTrackedMips = 16; // levels beyond share the last leve
 } // namespace
 
 void RenderGraph::compile() {
-  if (compiled_) return;
+  if (compiled_)
+    return;
   if (!errors_.empty()) {
     std::string message = "render graph: " + std::to_string(errors_.size()) + " error(s)";
-    for (const std::string& e : errors_) message += "\n  " + e;
+    for (const std::string& e : errors_)
+      message += "\n  " + e;
     throw RenderGraphError(message);
   }
   cull();
@@ -32,30 +34,38 @@ void RenderGraph::compile() {
 // Frostbite/filament style: a version is referenced by the passes that need it (plus the outside
 // world for imports); a pass by the versions it produces. Unreferenced producers die transitively.
 void RenderGraph::cull() {
-  for (VersionNode& v : versions_) v.refCount = resources_[v.resource].imported ? 1 : 0;
+  for (VersionNode& v : versions_)
+    v.refCount = resources_[v.resource].imported ? 1 : 0;
   for (PassNode& p : passes_) {
     p.culled = false;
     p.refCount = static_cast<int>(p.writes.size());
-    for (std::uint32_t d : p.deps) ++versions_[d].refCount;
+    for (std::uint32_t d : p.deps)
+      ++versions_[d].refCount;
   }
   std::vector<std::uint32_t> stack;
   auto killPass = [&](PassNode& p) {
     p.culled = true;
     for (std::uint32_t d : p.deps)
-      if (--versions_[d].refCount == 0) stack.push_back(d);
+      if (--versions_[d].refCount == 0)
+        stack.push_back(d);
   };
   for (PassNode& p : passes_)
-    if (p.refCount == 0 && !p.sideEffect) killPass(p);
+    if (p.refCount == 0 && !p.sideEffect)
+      killPass(p);
   for (std::uint32_t v = 0; v < versions_.size(); ++v)
-    if (versions_[v].refCount == 0) stack.push_back(v);
+    if (versions_[v].refCount == 0)
+      stack.push_back(v);
   while (!stack.empty()) {
     const std::uint32_t v = stack.back();
     stack.pop_back();
     const int producer = versions_[v].producer;
-    if (producer < 0) continue;
+    if (producer < 0)
+      continue;
     PassNode& p = passes_[static_cast<std::size_t>(producer)];
-    if (p.culled || p.sideEffect) continue;
-    if (--p.refCount == 0) killPass(p);
+    if (p.culled || p.sideEffect)
+      continue;
+    if (--p.refCount == 0)
+      killPass(p);
   }
 }
 
@@ -77,13 +87,16 @@ void RenderGraph::order() {
         throw RenderGraphError("render graph: cycle: pass '" + passes_[i].name + "' reads '" +
                                resources_[v.resource].name + "' version " + std::to_string(v.version) +
                                ", which it produces itself");
-      if (v.producer >= 0) edge(v.producer, pi);
-      if (v.nextWriter >= 0 && v.nextWriter != pi) edge(pi, v.nextWriter);
+      if (v.producer >= 0)
+        edge(v.producer, pi);
+      if (v.nextWriter >= 0 && v.nextWriter != pi)
+        edge(pi, v.nextWriter);
     }
   }
   std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
   for (std::size_t i = 0; i < n; ++i)
-    if (indegree[i] == 0) ready.push(static_cast<int>(i));
+    if (indegree[i] == 0)
+      ready.push(static_cast<int>(i));
   std::vector<int> sorted;
   sorted.reserve(n);
   while (!ready.empty()) {
@@ -91,17 +104,20 @@ void RenderGraph::order() {
     ready.pop();
     sorted.push_back(p);
     for (int q : out[static_cast<std::size_t>(p)])
-      if (--indegree[static_cast<std::size_t>(q)] == 0) ready.push(q);
+      if (--indegree[static_cast<std::size_t>(q)] == 0)
+        ready.push(q);
   }
   if (sorted.size() != n) {
     std::string names;
     for (std::size_t i = 0; i < n; ++i)
-      if (indegree[i] > 0) names += (names.empty() ? "'" : ", '") + passes_[i].name + "'";
+      if (indegree[i] > 0)
+        names += (names.empty() ? "'" : ", '") + passes_[i].name + "'";
     throw RenderGraphError("render graph: cycle among passes " + names);
   }
   order_.clear();
   for (int p : sorted)
-    if (!passes_[static_cast<std::size_t>(p)].culled) order_.push_back(p);
+    if (!passes_[static_cast<std::size_t>(p)].culled)
+      order_.push_back(p);
 }
 
 void RenderGraph::assignLifetimesAndMemory() {
@@ -116,7 +132,8 @@ void RenderGraph::assignLifetimesAndMemory() {
   for (std::size_t pos = 0; pos < order_.size(); ++pos) {
     for (const Access& a : passes_[static_cast<std::size_t>(order_[pos])].accesses) {
       ResourceNode& r = resources_[versions_[a.version].resource];
-      if (r.first < 0) r.first = static_cast<int>(pos);
+      if (r.first < 0)
+        r.first = static_cast<int>(pos);
       r.last = static_cast<int>(pos);
     }
   }
@@ -126,7 +143,8 @@ void RenderGraph::assignLifetimesAndMemory() {
     const int ipos = static_cast<int>(pos);
     for (std::size_t ri = 0; ri < resources_.size(); ++ri) {
       ResourceNode& r = resources_[ri];
-      if (r.imported || r.first != ipos) continue;
+      if (r.imported || r.first != ipos)
+        continue;
       r.poolSlot = r.kind == ResourceKind::Texture ? pool.acquireTexture(r.texture, r.name)
                                                    : pool.acquireBuffer(r.buffer, r.name);
       r.aliasOf = pool.lastHolder(r.poolSlot);
@@ -134,7 +152,8 @@ void RenderGraph::assignLifetimesAndMemory() {
       r.physicalId = pool.id(r.poolSlot);
     }
     for (ResourceNode& r : resources_)
-      if (!r.imported && r.last == ipos) pool.release(r.poolSlot);
+      if (!r.imported && r.last == ipos)
+        pool.release(r.poolSlot);
   }
   pool.collect();
 }
@@ -211,7 +230,8 @@ void RenderGraph::deriveBarriers() {
     return std::pair{first, std::min(n, first + count)};
   };
 
-  for (PassNode& p : passes_) p.barriers = 0;
+  for (PassNode& p : passes_)
+    p.barriers = 0;
   for (std::size_t pos = 0; pos < order_.size(); ++pos) {
     PassNode& p = passes_[static_cast<std::size_t>(order_[pos])];
     GLbitfield bits = 0;
@@ -220,7 +240,8 @@ void RenderGraph::deriveBarriers() {
       const ResourceNode& r = resources_[ri];
       if (!started[ri]) {
         started[ri] = 1;
-        if (r.aliasOf >= 0) state[ri] = state[static_cast<std::size_t>(r.aliasOf)];
+        if (r.aliasOf >= 0)
+          state[ri] = state[static_cast<std::size_t>(r.aliasOf)];
         state[ri].resize(mipsOf(r));
       }
       const bool texture = r.kind == ResourceKind::Texture;
@@ -236,7 +257,8 @@ void RenderGraph::deriveBarriers() {
       }
     }
     p.barriers = bits;
-    for (GLbitfield b = bits; b; b &= b - 1) lastIssued[static_cast<std::size_t>(std::countr_zero(b))] = int(pos);
+    for (GLbitfield b = bits; b; b &= b - 1)
+      lastIssued[static_cast<std::size_t>(std::countr_zero(b))] = int(pos);
     for (const Access& a : p.accesses) {
       const std::size_t ri = canon[versions_[a.version].resource];
       const auto [m0, m1] = mipRange(ri, a.mips);

@@ -31,16 +31,21 @@ void RenderGraph::execute() {
   const int frameStats = stats.indexOf(GraphRuntime::kFrameStatsName);
 
   backend.beginFrame();
-  if (gpuQueries) runtime_.timers().beginFrame(stats, frameStats);
+  if (gpuQueries)
+    runtime_.timers().beginFrame(stats, frameStats);
 
   const Clock::time_point frameStart = Clock::now();
   for (int pi : order_) {
     PassNode& p = passes_[static_cast<std::size_t>(pi)];
-    if (p.statsIndex < 0) p.statsIndex = stats.indexOf(p.name);
-    if (p.barriers) backend.memoryBarrier(p.barriers);
+    if (p.statsIndex < 0)
+      p.statsIndex = stats.indexOf(p.name);
+    if (p.barriers)
+      backend.memoryBarrier(p.barriers);
     DebugGroup group(backend, p.name);
-    if (gpuQueries) runtime_.timers().begin(p.statsIndex);
-    if (mode == TimingMode::FinishCpu) backend.finish();
+    if (gpuQueries)
+      runtime_.timers().begin(p.statsIndex);
+    if (mode == TimingMode::FinishCpu)
+      backend.finish();
 
     PassResources resources(*this, pi);
     const Clock::time_point t0 = Clock::now();
@@ -51,12 +56,14 @@ void RenderGraph::execute() {
       backend.finish(); // the pass's GPU work is done once this returns
       stats.recordGpu(p.statsIndex, msBetween(t0, Clock::now()));
     }
-    if (gpuQueries) runtime_.timers().end();
+    if (gpuQueries)
+      runtime_.timers().end();
     stats.recordCpu(p.statsIndex, msBetween(t0, t1));
   }
   const Clock::time_point frameEnd = Clock::now();
   stats.recordCpu(frameStats, msBetween(frameStart, frameEnd));
-  if (mode == TimingMode::FinishCpu) stats.recordGpu(frameStats, msBetween(frameStart, frameEnd));
+  if (mode == TimingMode::FinishCpu)
+    stats.recordGpu(frameStats, msBetween(frameStart, frameEnd));
   // Only now did the accesses happen: the next graph importing these objects starts from them.
   for (Carry& c : carryOut_)
     runtime_.carry(c.kind, c.id, std::move(c.hazards));

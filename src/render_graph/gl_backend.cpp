@@ -35,7 +35,8 @@ void GlBackend::popDebugGroup() {
   // samplers on later state changes (clears), and a compute program with a shadow sampler left
   // current warned of undefined behaviour in the next frame's shadow pass.
   glUseProgram(0);
-  if (glPopDebugGroup) glPopDebugGroup();
+  if (glPopDebugGroup)
+    glPopDebugGroup();
 }
 
 std::uint32_t GlBackend::createTimestampQuery() {

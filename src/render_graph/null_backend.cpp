@@ -7,21 +7,28 @@ std::uint32_t NullBackend::createTexture(const TextureDesc&, std::string_view) {
   ++liveTextures;
   return nextId_++;
 }
-void NullBackend::destroyTexture(std::uint32_t) { --liveTextures; }
+void NullBackend::destroyTexture(std::uint32_t) {
+  --liveTextures;
+}
 std::uint32_t NullBackend::createBuffer(const BufferDesc&, std::string_view) {
   ++liveBuffers;
   return nextId_++;
 }
-void NullBackend::destroyBuffer(std::uint32_t) { --liveBuffers; }
+void NullBackend::destroyBuffer(std::uint32_t) {
+  --liveBuffers;
+}
 
 void NullBackend::memoryBarrier(GLbitfield bits) {
-  if (recordEvents) events.push_back({Event::Kind::Barrier, bits, {}});
+  if (recordEvents)
+    events.push_back({Event::Kind::Barrier, bits, {}});
 }
 void NullBackend::pushDebugGroup(std::string_view name) {
-  if (recordEvents) events.push_back({Event::Kind::Push, 0, std::string(name)});
+  if (recordEvents)
+    events.push_back({Event::Kind::Push, 0, std::string(name)});
 }
 void NullBackend::popDebugGroup() {
-  if (recordEvents) events.push_back({Event::Kind::Pop, 0, {}});
+  if (recordEvents)
+    events.push_back({Event::Kind::Pop, 0, {}});
 }
 
 std::uint32_t NullBackend::createTimestampQuery() {
@@ -40,11 +47,13 @@ void NullBackend::writeTimestamp(std::uint32_t query) {
 }
 bool NullBackend::queryAvailable(std::uint32_t query) {
   auto it = queries_.find(query);
-  if (it == queries_.end() || !it->second.written) return false;
+  if (it == queries_.end() || !it->second.written)
+    return false;
   return frame >= it->second.writtenFrame + static_cast<std::uint64_t>(queryLatencyFrames);
 }
 std::uint64_t NullBackend::queryResultNs(std::uint32_t query) {
-  if (!queryAvailable(query)) ++resultReadsBeforeAvailable;
+  if (!queryAvailable(query))
+    ++resultReadsBeforeAvailable;
   auto it = queries_.find(query);
   return it == queries_.end() ? 0 : it->second.value;
 }

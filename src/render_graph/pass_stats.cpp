@@ -8,7 +8,8 @@ namespace terranaut::render_graph {
 
 int PassStatsTable::indexOf(std::string_view name) {
   auto it = byName_.find(name);
-  if (it != byName_.end()) return it->second;
+  if (it != byName_.end())
+    return it->second;
   int index = static_cast<int>(series_.size());
   byName_.emplace(std::string(name), index);
   names_.emplace_back(name);
@@ -18,7 +19,8 @@ int PassStatsTable::indexOf(std::string_view name) {
 
 void PassStatsTable::Series::push(double ms, std::size_t capacity) {
   last = ms;
-  if (capacity == 0) return;
+  if (capacity == 0)
+    return;
   if (ring.size() < capacity) {
     ring.push_back(static_cast<float>(ms));
     return;
@@ -31,7 +33,8 @@ TimingSummary PassStatsTable::Series::summarize() const {
   TimingSummary s;
   s.samples = ring.size();
   s.lastMs = last;
-  if (ring.empty()) return s;
+  if (ring.empty())
+    return s;
   std::vector<float> sorted(ring);
   std::sort(sorted.begin(), sorted.end());
   std::size_t n = sorted.size();
@@ -43,7 +46,8 @@ TimingSummary PassStatsTable::Series::summarize() const {
 
 PassStats PassStatsTable::summary(std::string_view name) const {
   auto it = byName_.find(name);
-  if (it == byName_.end()) throw RenderGraphError("PassStatsTable: no statistics for '" + std::string(name) + "'");
+  if (it == byName_.end())
+    throw RenderGraphError("PassStatsTable: no statistics for '" + std::string(name) + "'");
   const Entry& e = series_[static_cast<std::size_t>(it->second)];
   return {e.cpu.summarize(), e.gpu.summarize()};
 }
@@ -59,11 +63,13 @@ GpuTimerRing::GpuTimerRing(Backend& backend, int frames)
 
 GpuTimerRing::~GpuTimerRing() {
   for (Slot& s : slots_)
-    for (std::uint32_t q : s.queries) backend_.destroyQuery(q);
+    for (std::uint32_t q : s.queries)
+      backend_.destroyQuery(q);
 }
 
 std::uint32_t GpuTimerRing::nextQuery(Slot& s) {
-  if (s.used == s.queries.size()) s.queries.push_back(backend_.createTimestampQuery());
+  if (s.used == s.queries.size())
+    s.queries.push_back(backend_.createTimestampQuery());
   return s.queries[s.used++];
 }
 
@@ -85,10 +91,13 @@ void GpuTimerRing::beginFrame(PassStatsTable& stats, int frameIndex) {
     std::uint64_t t1 = backend_.queryResultNs(smp.q1);
     stats.recordGpu(smp.statsIndex, t1 >= t0 ? double(t1 - t0) * 1e-6 : 0.0);
     ++harvested_;
-    if (&smp == &s.samples.front()) first = t0;
-    if (&smp == &s.samples.back()) last = t1;
+    if (&smp == &s.samples.front())
+      first = t0;
+    if (&smp == &s.samples.back())
+      last = t1;
   }
-  if (frameComplete && s.frameIndex >= 0 && last >= first) stats.recordGpu(s.frameIndex, double(last - first) * 1e-6);
+  if (frameComplete && s.frameIndex >= 0 && last >= first)
+    stats.recordGpu(s.frameIndex, double(last - first) * 1e-6);
   s.samples.clear();
   s.used = 0;
   s.frameIndex = frameIndex;

@@ -8,7 +8,9 @@ namespace terranaut::render_graph {
 
 namespace {
 std::atomic<std::uint32_t> gNextEpoch{1};
-const char* kindName(ResourceKind k) { return k == ResourceKind::Texture ? "texture" : "buffer"; }
+const char* kindName(ResourceKind k) {
+  return k == ResourceKind::Texture ? "texture" : "buffer";
+}
 } // namespace
 
 GraphRuntime::GraphRuntime(Backend& backend, RuntimeOptions options)
@@ -40,7 +42,8 @@ std::string RenderGraph::passLabel(int pass) const {
 
 int RenderGraph::beginPass(std::string_view name, std::unique_ptr<PassCallback> callback) {
   for (const PassNode& p : passes_)
-    if (p.name == name) fail("duplicate pass name '" + std::string(name) + "' (pass statistics are keyed by name)");
+    if (p.name == name)
+      fail("duplicate pass name '" + std::string(name) + "' (pass statistics are keyed by name)");
   compiled_ = false;
   PassNode& node = passes_.emplace_back();
   node.name = name;
@@ -140,7 +143,8 @@ int RenderGraph::resolve(std::uint32_t index, std::uint32_t epoch, ResourceKind 
   if (v.version != r.latestVersion) {
     const VersionNode* newer = nullptr;
     for (const VersionNode& o : versions_)
-      if (o.resource == v.resource && o.version == v.version + 1) newer = &o;
+      if (o.resource == v.resource && o.version == v.version + 1)
+        newer = &o;
     fail(where + "stale handle of '" + r.name + "' (version " + std::to_string(v.version) + ", but " +
          (newer ? passLabel(newer->producer) : std::string("another pass")) + " already wrote version " +
          std::to_string(v.version + 1) + "): use the handle write() returned");
@@ -153,7 +157,8 @@ std::uint32_t RenderGraph::declareRead(int pass, std::uint32_t index, std::uint3
                                        Usage u, Subresource mips) {
   compiled_ = false;
   int vi = resolve(index, epoch, kind, pass, "read");
-  if (vi < 0) return index;
+  if (vi < 0)
+    return index;
   VersionNode& v = versions_[static_cast<std::size_t>(vi)];
   const ResourceNode& r = resources_[v.resource];
   if (!usageFits(u, kind) || isWrite(u)) {
@@ -168,8 +173,10 @@ std::uint32_t RenderGraph::declareRead(int pass, std::uint32_t index, std::uint3
   PassNode& p = passes_[static_cast<std::size_t>(pass)];
   p.accesses.push_back({static_cast<std::uint32_t>(vi), u, mips});
   bool known = false;
-  for (std::uint32_t d : p.deps) known |= (d == static_cast<std::uint32_t>(vi));
-  if (!known) p.deps.push_back(static_cast<std::uint32_t>(vi));
+  for (std::uint32_t d : p.deps)
+    known |= (d == static_cast<std::uint32_t>(vi));
+  if (!known)
+    p.deps.push_back(static_cast<std::uint32_t>(vi));
   return index;
 }
 
@@ -177,7 +184,8 @@ std::uint32_t RenderGraph::declareWrite(int pass, std::uint32_t index, std::uint
                                         Usage u, Subresource mips) {
   compiled_ = false;
   int vi = resolve(index, epoch, kind, pass, "write");
-  if (vi < 0) return TextureHandle::kInvalid;
+  if (vi < 0)
+    return TextureHandle::kInvalid;
   const std::uint32_t resource = versions_[static_cast<std::size_t>(vi)].resource;
   if (!usageFits(u, kind) || !isWrite(u)) {
     fail(passLabel(pass) + ": write() of '" + resources_[resource].name + "' with usage " +
@@ -189,8 +197,10 @@ std::uint32_t RenderGraph::declareWrite(int pass, std::uint32_t index, std::uint
   int prevProducer = versions_[static_cast<std::size_t>(vi)].producer;
   if (prevProducer >= 0 && prevProducer != pass) {
     bool known = false;
-    for (std::uint32_t d : p.deps) known |= (d == static_cast<std::uint32_t>(vi));
-    if (!known) p.deps.push_back(static_cast<std::uint32_t>(vi));
+    for (std::uint32_t d : p.deps)
+      known |= (d == static_cast<std::uint32_t>(vi));
+    if (!known)
+      p.deps.push_back(static_cast<std::uint32_t>(vi));
   }
   versions_[static_cast<std::size_t>(vi)].nextWriter = pass;
   VersionNode& nv = versions_.emplace_back();
@@ -227,7 +237,9 @@ const TextureDesc& PassBuilder::desc(TextureHandle h) const {
 const BufferDesc& PassBuilder::desc(BufferHandle h) const {
   return graph_.desc(h);
 }
-void PassBuilder::sideEffect() { graph_.passes_[static_cast<std::size_t>(pass_)].sideEffect = true; }
+void PassBuilder::sideEffect() {
+  graph_.passes_[static_cast<std::size_t>(pass_)].sideEffect = true;
+}
 
 // Execute-time lookups: a pass may only resolve resources it declared, so a missing read() (and the
 // ordering and barrier it would have produced) is an error instead of a silent race.
@@ -235,10 +247,12 @@ const RenderGraph::ResourceNode& RenderGraph::resourceFor(int pass, std::uint32_
                                                           ResourceKind kind) const {
   const PassNode& p = passes_[static_cast<std::size_t>(pass)];
   if (epoch != epoch_ || index >= versions_.size() || resources_[versions_[index].resource].kind != kind)
-    throw RenderGraphError(passLabel(pass) + ": unknown " + kindName(kind) + " handle #" + std::to_string(index));
+    throw RenderGraphError(passLabel(pass) + ": unknown " + kindName(kind) + " handle #" +
+                           std::to_string(index));
   const std::uint32_t resource = versions_[index].resource;
   for (const Access& a : p.accesses)
-    if (versions_[a.version].resource == resource) return resources_[resource];
+    if (versions_[a.version].resource == resource)
+      return resources_[resource];
   throw RenderGraphError(passLabel(pass) + " uses '" + resources_[resource].name +
                          "' in execute without declaring it in setup");
 }
@@ -255,30 +269,41 @@ const TextureDesc& PassResources::desc(TextureHandle h) const {
 const BufferDesc& PassResources::desc(BufferHandle h) const {
   return graph_.resourceFor(pass_, h.index, h.epoch, ResourceKind::Buffer).buffer;
 }
-std::string_view PassResources::passName() const { return graph_.passes_[static_cast<std::size_t>(pass_)].name; }
+std::string_view PassResources::passName() const {
+  return graph_.passes_[static_cast<std::size_t>(pass_)].name;
+}
 
 const RenderGraph::PassNode& RenderGraph::passNamed(std::string_view name) const {
   for (const PassNode& p : passes_)
-    if (p.name == name) return p;
+    if (p.name == name)
+      return p;
   throw RenderGraphError("no pass named '" + std::string(name) + "'");
 }
-bool RenderGraph::isCulled(std::string_view pass) const { return passNamed(pass).culled; }
-GLbitfield RenderGraph::barriersBefore(std::string_view pass) const { return passNamed(pass).barriers; }
+bool RenderGraph::isCulled(std::string_view pass) const {
+  return passNamed(pass).culled;
+}
+GLbitfield RenderGraph::barriersBefore(std::string_view pass) const {
+  return passNamed(pass).barriers;
+}
 std::vector<std::string> RenderGraph::executionOrder() const {
   std::vector<std::string> names;
-  for (int p : order_) names.push_back(passes_[static_cast<std::size_t>(p)].name);
+  for (int p : order_)
+    names.push_back(passes_[static_cast<std::size_t>(p)].name);
   return names;
 }
 std::uint32_t RenderGraph::physicalId(TextureHandle h) const {
-  if (h.epoch != epoch_ || h.index >= versions_.size()) throw RenderGraphError("physicalId: unknown texture handle");
+  if (h.epoch != epoch_ || h.index >= versions_.size())
+    throw RenderGraphError("physicalId: unknown texture handle");
   return resources_[versions_[h.index].resource].physicalId;
 }
 std::uint32_t RenderGraph::physicalId(BufferHandle h) const {
-  if (h.epoch != epoch_ || h.index >= versions_.size()) throw RenderGraphError("physicalId: unknown buffer handle");
+  if (h.epoch != epoch_ || h.index >= versions_.size())
+    throw RenderGraphError("physicalId: unknown buffer handle");
   return resources_[versions_[h.index].resource].physicalId;
 }
 std::pair<int, int> RenderGraph::lifetime(TextureHandle h) const {
-  if (h.epoch != epoch_ || h.index >= versions_.size()) throw RenderGraphError("lifetime: unknown texture handle");
+  if (h.epoch != epoch_ || h.index >= versions_.size())
+    throw RenderGraphError("lifetime: unknown texture handle");
   const ResourceNode& r = resources_[versions_[h.index].resource];
   return {r.first, r.last};
 }

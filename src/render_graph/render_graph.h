@@ -31,8 +31,8 @@ enum class TimingMode {
 
 struct RuntimeOptions {
   TimingMode timing = TimingMode::GpuQueries;
-  int timerFrames = 4;         // frames in flight in the timer ring
-  int poolMaxIdleFrames = 3;   // pooled objects unused this long are freed
+  int timerFrames = 4;       // frames in flight in the timer ring
+  int poolMaxIdleFrames = 3; // pooled objects unused this long are freed
   std::size_t statsHistory = 512;
 };
 
@@ -234,7 +234,8 @@ private:
                              Subresource mips);
   const ResourceNode& resourceOf(std::uint32_t index, std::uint32_t epoch, ResourceKind kind) const;
   void fail(std::string message) { errors_.push_back(std::move(message)); }
-  const ResourceNode& resourceFor(int pass, std::uint32_t index, std::uint32_t epoch, ResourceKind kind) const;
+  const ResourceNode& resourceFor(int pass, std::uint32_t index, std::uint32_t epoch,
+                                  ResourceKind kind) const;
   const PassNode& passNamed(std::string_view name) const;
   std::string passLabel(int pass) const;
 

@@ -35,7 +35,9 @@ public:
 
   // Per-slot state the barrier simulation carries across aliasing (who held it last this frame).
   int lastHolder(int slot) const { return entries_[static_cast<std::size_t>(slot)].lastHolder; }
-  void setLastHolder(int slot, int resource) { entries_[static_cast<std::size_t>(slot)].lastHolder = resource; }
+  void setLastHolder(int slot, int resource) {
+    entries_[static_cast<std::size_t>(slot)].lastHolder = resource;
+  }
 
   const PoolCounters& textureCounters() const { return textureCounters_; }
   const PoolCounters& bufferCounters() const { return bufferCounters_; }

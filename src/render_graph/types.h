@@ -38,7 +38,9 @@ constexpr bool isWrite(Usage u) {
          u == Usage::SsboWrite || u == Usage::TransferWrite;
 }
 // Writes issued by shaders that bypass GL's implicit ordering; only these need glMemoryBarrier.
-constexpr bool isIncoherentWrite(Usage u) { return u == Usage::StorageWrite || u == Usage::SsboWrite; }
+constexpr bool isIncoherentWrite(Usage u) {
+  return u == Usage::StorageWrite || u == Usage::SsboWrite;
+}
 // Whether a usage applies to a resource kind (transfers and host reads apply to both).
 constexpr bool usageFits(Usage u, ResourceKind k) {
   switch (u) {

@@ -15,8 +15,12 @@ namespace tt = terranaut::testing;
 namespace fs = std::filesystem;
 
 namespace {
-std::string bin() { return tt::terranautBinary(); }
-int run(const std::string& args, std::string* out = nullptr) { return tt::runCommand(bin() + " " + args, out); }
+std::string bin() {
+  return tt::terranautBinary();
+}
+int run(const std::string& args, std::string* out = nullptr) {
+  return tt::runCommand(bin() + " " + args, out);
+}
 fs::path tmp(const std::string& name) {
   auto p = tt::outputDir() / "cli";
   fs::create_directories(p);
@@ -72,7 +76,10 @@ TEST(Cli, ShaderCompileErrorNamesFileAndLineAndLeavesNoOutput) {
   auto png = tmp("never_written.png");
   fs::remove(png);
   std::string out;
-  EXPECT_EQ(run("--headless --scene pattern --size 64x64 --shader-dir " + dir.string() + " --screenshot " + png.string(), &out), 3);
+  EXPECT_EQ(run("--headless --scene pattern --size 64x64 --shader-dir " + dir.string() + " --screenshot " +
+                    png.string(),
+                &out),
+            3);
   EXPECT_NE(out.find("pattern/composite.comp.glsl:"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(png));
 }
@@ -107,21 +114,27 @@ TEST_P(CliBackend, PatternSceneMatchesGoldenWithoutGlErrors) {
   auto png = tmp("pattern_" + GetParam() + ".png");
   auto state = tmp("pattern_" + GetParam() + ".json");
   std::string out;
-  ASSERT_EQ(run("--headless --backend " + GetParam() + " --scene pattern --size 320x180 --frames 2 --screenshot " +
-                    png.string() + " --dump-state " + state.string(), &out), 0) << out;
+  ASSERT_EQ(run("--headless --backend " + GetParam() +
+                    " --scene pattern --size 320x180 --frames 2 --screenshot " + png.string() +
+                    " --dump-state " + state.string(),
+                &out),
+            0)
+      << out;
   auto j = readJson(state);
   EXPECT_EQ(j["gl_debug_errors"], 0);
   EXPECT_EQ(j["frames"], 2);
   EXPECT_EQ(j["backend"], GetParam());
   auto img = app::readPng(png);
   ASSERT_TRUE(img);
-  EXPECT_TRUE(tt::matchesGolden("foundation_pattern", *img, {}, j["renderer"].get<std::string>() + " | " +
-                                                                        j["gl_version"].get<std::string>()));
+  EXPECT_TRUE(
+      tt::matchesGolden("foundation_pattern", *img, {},
+                        j["renderer"].get<std::string>() + " | " + j["gl_version"].get<std::string>()));
 }
 
 TEST_P(CliBackend, SameCommandGivesByteIdenticalPng) {
   auto a = tmp("det_a_" + GetParam() + ".png"), b = tmp("det_b_" + GetParam() + ".png");
-  const std::string args = "--headless --backend " + GetParam() + " --scene pattern --size 200x120 --screenshot ";
+  const std::string args =
+      "--headless --backend " + GetParam() + " --scene pattern --size 200x120 --screenshot ";
   ASSERT_EQ(run(args + a.string()), 0);
   ASSERT_EQ(run(args + b.string()), 0);
   std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);

@@ -10,7 +10,8 @@ TEST(FixedTimestep, StepCountIndependentOfRenderRate) {
     FixedTimestep t;
     long steps = 0;
     const int frames = static_cast<int>(fps * 10);
-    for (int i = 0; i < frames; ++i) steps += t.advance(1.0 / fps);
+    for (int i = 0; i < frames; ++i)
+      steps += t.advance(1.0 / fps);
     EXPECT_NEAR(static_cast<double>(steps), 600.0, 1.0) << fps;
   }
 }

@@ -35,7 +35,8 @@ Rgba at(const Image& img, int x, int y) {
 int differing(const Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   int n = 0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) n += at(img, x, y) != c;
+    for (int x = x0; x < x1; ++x)
+      n += at(img, x, y) != c;
   return n;
 }
 
@@ -100,19 +101,20 @@ TEST(HudFormat, NumbersAndHemispheres) {
 
 TEST(HudFormat, HelpListsEverySpecControl) {
   // The spec's "Controls" table, plus F1 for the overlay itself.
-  const std::array<std::pair<std::string, std::string>, 13> expected{{{"Move", "W A S D"},
-                                                                       {"Run", "hold Shift"},
-                                                                       {"Jump", "Space"},
-                                                                       {"Look", "mouse"},
-                                                                       {"Add terrain", "left mouse"},
-                                                                       {"Carve terrain", "right mouse"},
-                                                                       {"Brush kind", "1-4"},
-                                                                       {"Brush size", "[ / ]"},
-                                                                       {"Undo / redo, save / load", "Ctrl+Z / Ctrl+Y, F5 / F9"},
-                                                                       {"Camera zoom", "mouse wheel"},
-                                                                       {"Toggle auto-exposure", "E"},
-                                                                       {"Regenerate planet", "R"},
-                                                                       {"Help", "F1"}}};
+  const std::array<std::pair<std::string, std::string>, 13> expected{
+      {{"Move", "W A S D"},
+       {"Run", "hold Shift"},
+       {"Jump", "Space"},
+       {"Look", "mouse"},
+       {"Add terrain", "left mouse"},
+       {"Carve terrain", "right mouse"},
+       {"Brush kind", "1-4"},
+       {"Brush size", "[ / ]"},
+       {"Undo / redo, save / load", "Ctrl+Z / Ctrl+Y, F5 / F9"},
+       {"Camera zoom", "mouse wheel"},
+       {"Toggle auto-exposure", "E"},
+       {"Regenerate planet", "R"},
+       {"Help", "F1"}}};
   const auto controls = app::hudControls();
   ASSERT_EQ(controls.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {
@@ -197,7 +199,8 @@ TEST(HudRender, SplashCoversTheScreenAndHidesTheRest) {
 
 TEST(HudRender, GoldenPanel) {
   REQUIRE_GL();
-  EXPECT_TRUE(terranaut::testing::matchesGolden("hud_panel", renderOnce(fixedData()), {}, terranaut::testing::rendererTag()));
+  EXPECT_TRUE(terranaut::testing::matchesGolden("hud_panel", renderOnce(fixedData()), {},
+                                                terranaut::testing::rendererTag()));
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -205,7 +208,8 @@ TEST(HudRender, GoldenHelp) {
   REQUIRE_GL();
   HudData d = fixedData();
   d.showHelp = true;
-  EXPECT_TRUE(terranaut::testing::matchesGolden("hud_help", renderOnce(d), {}, terranaut::testing::rendererTag()));
+  EXPECT_TRUE(
+      terranaut::testing::matchesGolden("hud_help", renderOnce(d), {}, terranaut::testing::rendererTag()));
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -213,7 +217,8 @@ TEST(HudRender, GoldenSplash) {
   REQUIRE_GL();
   HudData d;
   d.splash = {true, 0.4f, "Marching the planet"};
-  EXPECT_TRUE(terranaut::testing::matchesGolden("hud_splash", renderOnce(d), {}, terranaut::testing::rendererTag()));
+  EXPECT_TRUE(
+      terranaut::testing::matchesGolden("hud_splash", renderOnce(d), {}, terranaut::testing::rendererTag()));
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -222,7 +227,8 @@ TEST(HudRender, FirstFrameMatchesSettledFrame) {
   app::Hud hud(nullptr);
   HudData d = fixedData();
   const Image first = renderHud(hud, d);
-  for (int i = 0; i < 5; ++i) renderHud(hud, d);
+  for (int i = 0; i < 5; ++i)
+    renderHud(hud, d);
   EXPECT_EQ(renderHud(hud, d).rgba, first.rgba);
   // Content changes show in the very frame they happen (no one-frame layout lag).
   d.showHelp = true;

@@ -42,13 +42,22 @@ TEST(Options, Defaults) {
 }
 
 TEST(Options, EveryFlagSeparateValue) {
-  Options o = parseOk({"--help", "--backend", "osmesa", "--headless", "--size", "640x360", "--frames", "30",
-                       "--script", "walk.txt", "--screenshot", "out.png", "--dump-state", "s.json", "--trace",
-                       "t.jsonl", "--seed", "18446744073709551615", "--gl-info", "--grid", "128", "--export-mesh",
-                       "m.ply", "--export-density", "d.npy", "--bench", "--dump-graph", "g.dot", "--astronaut",
-                       "a.glb", "--astronaut-fix", "fbx2gltf", "--view-model", "v.gltf", "--clip", "Walk", "--time",
-                       "0.75", "--noexp", "--noclouds", "--notaa", "--view", "cascades", "--scene", "pattern",
-                       "--shader-dir", "/tmp/glsl", "--no-debug"});
+  Options o = parseOk({"--help",          "--backend",    "osmesa",
+                       "--headless",      "--size",       "640x360",
+                       "--frames",        "30",           "--script",
+                       "walk.txt",        "--screenshot", "out.png",
+                       "--dump-state",    "s.json",       "--trace",
+                       "t.jsonl",         "--seed",       "18446744073709551615",
+                       "--gl-info",       "--grid",       "128",
+                       "--export-mesh",   "m.ply",        "--export-density",
+                       "d.npy",           "--bench",      "--dump-graph",
+                       "g.dot",           "--astronaut",  "a.glb",
+                       "--astronaut-fix", "fbx2gltf",     "--view-model",
+                       "v.gltf",          "--clip",       "Walk",
+                       "--time",          "0.75",         "--noexp",
+                       "--noclouds",      "--notaa",      "--view",
+                       "cascades",        "--scene",      "pattern",
+                       "--shader-dir",    "/tmp/glsl",    "--no-debug"});
   EXPECT_TRUE(o.help);
   EXPECT_EQ(o.backend, Backend::OSMesa);
   EXPECT_TRUE(o.headless);
@@ -99,9 +108,9 @@ TEST(Options, EqualsForm) {
 
 TEST(Options, EnumValuesAndNames) {
   const std::pair<const char*, DebugView> views[] = {
-      {"albedo", DebugView::Albedo}, {"normal", DebugView::Normal}, {"depth", DebugView::Depth},
+      {"albedo", DebugView::Albedo}, {"normal", DebugView::Normal},     {"depth", DebugView::Depth},
       {"shadow", DebugView::Shadow}, {"cascades", DebugView::Cascades}, {"sky", DebugView::Sky},
-      {"lit", DebugView::Lit},       {"final", DebugView::Final},   {"ao", DebugView::Ao},
+      {"lit", DebugView::Lit},       {"final", DebugView::Final},       {"ao", DebugView::Ao},
       {"motion", DebugView::Motion}};
   for (auto [name, v] : views) {
     EXPECT_EQ(parseOk({"--view", name}).view, v) << name;
@@ -161,12 +170,14 @@ TEST(Options, Errors) {
   EXPECT_EQ(parseError({"--frames", "0"}), "--frames: '0' is outside 1..18446744073709551615");
   EXPECT_EQ(parseError({"--frames", "-2"}), "--frames: expected an integer, got '-2'");
   EXPECT_EQ(parseError({"--seed", "-1"}), "--seed: expected an integer, got '-1'");
-  EXPECT_EQ(parseError({"--seed", "18446744073709551616"}), "--seed: number out of range '18446744073709551616'");
+  EXPECT_EQ(parseError({"--seed", "18446744073709551616"}),
+            "--seed: number out of range '18446744073709551616'");
   EXPECT_EQ(parseError({"--backend", "vulkan"}), "--backend: expected auto|glfw|egl|osmesa, got 'vulkan'");
   EXPECT_EQ(parseError({"--view", "wireframe"}),
             "--view: expected albedo|normal|depth|shadow|cascades|sky|lit|final|ao|motion, got 'wireframe'");
   EXPECT_EQ(parseError({"--scene", "menu"}), "--scene: expected game|pattern, got 'menu'");
-  EXPECT_EQ(parseError({"--astronaut-fix", "blender"}), "--astronaut-fix: expected none|fbx2gltf, got 'blender'");
+  EXPECT_EQ(parseError({"--astronaut-fix", "blender"}),
+            "--astronaut-fix: expected none|fbx2gltf, got 'blender'");
   EXPECT_EQ(parseError({"--time", "-1"}), "--time: expected a non-negative number of seconds, got '-1'");
   EXPECT_EQ(parseError({"--time", "nan"}), "--time: expected a non-negative number of seconds, got 'nan'");
   EXPECT_EQ(parseError({"--headless=yes"}), "--headless takes no value");
@@ -177,7 +188,8 @@ TEST(Options, Errors) {
 }
 
 TEST(Options, SaveFlags) {
-  auto r = parseOptions(std::vector<std::string>{"--save", "a.tnsave", "--load=b.tnsave", "--data-dir", "/d"});
+  auto r =
+      parseOptions(std::vector<std::string>{"--save", "a.tnsave", "--load=b.tnsave", "--data-dir", "/d"});
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.options.save, "a.tnsave");
   EXPECT_EQ(r.options.load, "b.tnsave");
@@ -191,13 +203,45 @@ TEST(Options, SaveFlags) {
 
 TEST(Options, HelpListsEveryFlag) {
   const std::string help = helpText();
-  const char* flags[] = {"--help", "--backend", "--headless", "--size", "--frames", "--script", "--screenshot",
-                         "--dump-state", "--trace", "--seed", "--gl-info", "--grid", "--export-mesh",
-                         "--export-density", "--bench", "--dump-graph", "--astronaut", "--astronaut-fix",
-                         "--view-model", "--clip", "--time", "--noexp", "--nohud", "--noclouds", "--notaa", "--view",
-                         "--scene", "--shader-dir", "--no-debug", "--quality", "--save", "--load", "--data-dir",
-                         "--autosave", "--render-scale", "--record", "--screenshot-every",
-                         "--timedemo", "--hud-profiler"};
+  const char* flags[] = {"--help",
+                         "--backend",
+                         "--headless",
+                         "--size",
+                         "--frames",
+                         "--script",
+                         "--screenshot",
+                         "--dump-state",
+                         "--trace",
+                         "--seed",
+                         "--gl-info",
+                         "--grid",
+                         "--export-mesh",
+                         "--export-density",
+                         "--bench",
+                         "--dump-graph",
+                         "--astronaut",
+                         "--astronaut-fix",
+                         "--view-model",
+                         "--clip",
+                         "--time",
+                         "--noexp",
+                         "--nohud",
+                         "--noclouds",
+                         "--notaa",
+                         "--view",
+                         "--scene",
+                         "--shader-dir",
+                         "--no-debug",
+                         "--quality",
+                         "--save",
+                         "--load",
+                         "--data-dir",
+                         "--autosave",
+                         "--render-scale",
+                         "--record",
+                         "--screenshot-every",
+                         "--timedemo",
+                         "--hud-profiler"};
   for (const char* f : flags) {
     EXPECT_NE(help.find(std::string("\n  ") + f + " "), std::string::npos) << f;
     // Every flag listed in help must also parse (switches alone, others with a value).
@@ -208,15 +252,17 @@ TEST(Options, HelpListsEveryFlag) {
   }
   // One line per flag after the two header lines.
   size_t lines = 0;
-  for (char c : help) lines += c == '\n';
+  for (char c : help)
+    lines += c == '\n';
   size_t wrapped = 0;
-  for (size_t p = help.find("\n    "); p != std::string::npos; p = help.find("\n    ", p + 1)) ++wrapped;
+  for (size_t p = help.find("\n    "); p != std::string::npos; p = help.find("\n    ", p + 1))
+    ++wrapped;
   EXPECT_EQ(lines - wrapped, 2 + std::size(flags));
 }
 
 TEST(Options, SessionToolFlags) {
-  Options o = parseOk(
-      {"--record", "bug.txt", "--screenshot-every", "30", "frames dir", "--timedemo=demo.txt", "--hud-profiler"});
+  Options o = parseOk({"--record", "bug.txt", "--screenshot-every", "30", "frames dir", "--timedemo=demo.txt",
+                       "--hud-profiler"});
   EXPECT_EQ(o.record, "bug.txt");
   EXPECT_EQ(o.screenshotEvery, 30u);
   EXPECT_EQ(o.screenshotDir, "frames dir");
@@ -226,7 +272,8 @@ TEST(Options, SessionToolFlags) {
   EXPECT_EQ(o.screenshotEvery, 5u);
   EXPECT_EQ(o.screenshotDir, "out");
   EXPECT_EQ(parseError({"--screenshot-every", "30"}), "--screenshot-every: missing value N DIR");
-  EXPECT_EQ(parseError({"--screenshot-every", "0", "d"}), "--screenshot-every: '0' is outside 1..18446744073709551615");
+  EXPECT_EQ(parseError({"--screenshot-every", "0", "d"}),
+            "--screenshot-every: '0' is outside 1..18446744073709551615");
   EXPECT_EQ(parseError({"--screenshot-every", "x", "d"}), "--screenshot-every: expected an integer, got 'x'");
   EXPECT_EQ(parseError({"--screenshot-every", "3", ""}), "--screenshot-every: expected a directory");
   EXPECT_EQ(parseError({"--record"}), "--record: missing value FILE");

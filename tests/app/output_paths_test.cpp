@@ -15,7 +15,9 @@ namespace tt = terranaut::testing;
 namespace fs = std::filesystem;
 
 namespace {
-int run(const std::string& args, std::string* out) { return tt::runCommand(tt::terranautBinary() + " " + args, out); }
+int run(const std::string& args, std::string* out) {
+  return tt::runCommand(tt::terranautBinary() + " " + args, out);
+}
 fs::path dir() {
   const fs::path p = tt::outputDir() / "output_paths";
   fs::create_directories(p);
@@ -47,7 +49,8 @@ TEST(OutputPaths, BadOutputPathsExitTwoBeforeTheRun) {
   EXPECT_NE(out.find("--dump-state and --trace name the same file"), std::string::npos) << out;
   const std::string script = (dir() / "input.txt").string();
   std::ofstream(script) << "0 key W down\n";
-  EXPECT_EQ(run(kRun + "--script " + script + " --screenshot " + (dir() / "." / "input.txt").string(), &out), 2);
+  EXPECT_EQ(run(kRun + "--script " + script + " --screenshot " + (dir() / "." / "input.txt").string(), &out),
+            2);
   EXPECT_NE(out.find("is the input of --script"), std::string::npos) << out;
   EXPECT_EQ(run("--size 16384x16384 --headless", &out), 2);
   EXPECT_NE(out.find("more than the limit of 33177600"), std::string::npos) << out;
@@ -58,19 +61,22 @@ TEST(OutputPaths, BadSavePathExitsTwoBeforeTheRun) {
   std::string out;
   const std::string missing = (dir() / "nosuchdir/game.sav").string();
   EXPECT_EQ(run(kRun + "--save " + missing, &out), 2);
-  EXPECT_NE(out.find("--save '" + missing + "': directory '" + (dir() / "nosuchdir").string() + "' does not exist"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("--save '" + missing + "': directory '" + (dir() / "nosuchdir").string() + "' does not exist"),
+      std::string::npos)
       << out;
   EXPECT_EQ(out.find("backend"), std::string::npos) << "the run started: " << out;
   fs::create_directories(dir() / "savedir");
   EXPECT_EQ(run(kRun + "--save " + (dir() / "savedir").string(), &out), 2);
-  EXPECT_NE(out.find("--save '" + (dir() / "savedir").string() + "': is a directory"), std::string::npos) << out;
+  EXPECT_NE(out.find("--save '" + (dir() / "savedir").string() + "': is a directory"), std::string::npos)
+      << out;
   const fs::path ro = dir() / "readonly";
   fs::create_directories(ro);
   fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
   if (::geteuid() != 0) { // root may create files in a read-only directory
     EXPECT_EQ(run(kRun + "--save " + (ro / "game.sav").string(), &out), 2);
-    EXPECT_NE(out.find("--save '" + (ro / "game.sav").string() + "': cannot create files in"), std::string::npos)
+    EXPECT_NE(out.find("--save '" + (ro / "game.sav").string() + "': cannot create files in"),
+              std::string::npos)
         << out;
   }
   fs::permissions(ro, fs::perms::owner_all);
@@ -126,7 +132,8 @@ TEST(OutputPaths, PlantedLinksAreNeverWrittenThrough) {
     EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(png))) << "the output replaces the link itself";
   }
   for (const auto& e : fs::directory_iterator(dir()))
-    EXPECT_EQ(e.path().filename().string().rfind(".linked.png.", 0), std::string::npos) << "temporary left: " << e.path();
+    EXPECT_EQ(e.path().filename().string().rfind(".linked.png.", 0), std::string::npos)
+        << "temporary left: " << e.path();
 }
 
 TEST(OutputPaths, JsonOutputsSurviveNonUtf8Paths) {
@@ -134,10 +141,12 @@ TEST(OutputPaths, JsonOutputsSurviveNonUtf8Paths) {
   const fs::path model = dir() / "astro\xff\xfe.glb";
   fs::copy_file(tt::sourceDir() / "assets/astronaut.glb", model, fs::copy_options::overwrite_existing);
   const fs::path state = dir() / "vm_state.json", trace = dir() / "vm_trace.jsonl", png = dir() / "vm.png";
-  for (const fs::path& p : {state, trace, png}) fs::remove(p);
+  for (const fs::path& p : {state, trace, png})
+    fs::remove(p);
   std::string out;
-  ASSERT_EQ(run("--headless --backend egl --size 48x48 --frames 2 --view-model '" + model.string() + "' --dump-state " +
-                    state.string() + " --trace " + trace.string() + " --screenshot " + png.string(),
+  ASSERT_EQ(run("--headless --backend egl --size 48x48 --frames 2 --view-model '" + model.string() +
+                    "' --dump-state " + state.string() + " --trace " + trace.string() + " --screenshot " +
+                    png.string(),
                 &out),
             0)
       << out;

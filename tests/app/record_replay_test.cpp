@@ -70,7 +70,8 @@ TEST(RecordReplay, ScriptedWindowSessionReplaysHeadlessToTheSameStateAndImage) {
   EXPECT_GT(win["march_count"].get<int>(), 5) << "the session sculpts";
   const std::string text = slurp(rec);
   EXPECT_EQ(text.rfind("# terranaut recording 1\n", 0), 0u) << text.substr(0, 200);
-  for (const char* field : {"# build: ", "# seed: 1", "# grid: 64", "# quality: low", "# size: 128x72", "# backend: glfw"})
+  for (const char* field :
+       {"# build: ", "# seed: 1", "# grid: 64", "# quality: low", "# size: 128x72", "# backend: glfw"})
     EXPECT_NE(text.find(field), std::string::npos) << field;
   EXPECT_NE(text.find("# end: frames 72 events "), std::string::npos);
   EXPECT_NE(text.find("state_hash " + win["state_hash"].get<std::string>()), std::string::npos);

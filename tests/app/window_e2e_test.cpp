@@ -22,8 +22,8 @@ TEST(WindowE2E, ScriptedWalkAndSculptInAGlfwWindowHasNoGlErrors) {
   fs::remove(png);
   fs::remove(state);
   std::string log;
-  const std::string cmd = "env -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 640x480x24' " + tt::terranautBinary() +
-                          " --backend glfw --size 320x180 --frames 60 --script " +
+  const std::string cmd = "env -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 640x480x24' " +
+                          tt::terranautBinary() + " --backend glfw --size 320x180 --frames 60 --script " +
                           (tt::sourceDir() / "tests/data/scripts/window_walk_sculpt.txt").string() +
                           " --screenshot " + png.string() + " --dump-state " + state.string();
   ASSERT_EQ(tt::runCommand(cmd, &log), 0) << log;

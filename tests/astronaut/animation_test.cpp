@@ -17,23 +17,29 @@ using terranaut::testing::sourceDir;
 
 namespace {
 
-Model load(const std::string& rel) { return loadModel((sourceDir() / rel).string()); }
+Model load(const std::string& rel) {
+  return loadModel((sourceDir() / rel).string());
+}
 
 glm::vec4 channelValue(const Channel& ch, std::size_t k) {
   const std::size_t n = ch.path == TargetPath::Rotation ? 4 : 3;
   const std::size_t stride = n * (ch.interpolation == Interpolation::CubicSpline ? 3 : 1);
   const std::size_t off = ch.interpolation == Interpolation::CubicSpline ? n : 0;
   glm::vec4 v(0.0f);
-  for (std::size_t i = 0; i < n; ++i) v[int(i)] = ch.values[k * stride + off + i];
+  for (std::size_t i = 0; i < n; ++i)
+    v[int(i)] = ch.values[k * stride + off + i];
   return v;
 }
 
 glm::vec4 poseValue(const Pose& p, const Channel& ch) {
   const Trs& t = p.local[std::size_t(ch.node)];
   switch (ch.path) {
-  case TargetPath::Translation: return glm::vec4(t.translation, 0);
-  case TargetPath::Scale: return glm::vec4(t.scale, 0);
-  default: return {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w};
+  case TargetPath::Translation:
+    return glm::vec4(t.translation, 0);
+  case TargetPath::Scale:
+    return glm::vec4(t.scale, 0);
+  default:
+    return {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w};
   }
 }
 
@@ -54,7 +60,8 @@ Model oneChannelModel(Channel ch) {
 } // namespace
 
 TEST(Animation, PosesAtKeyframesEqualTheKeys) {
-  for (const char* file : {"tests/data/gltf/Fox.gltf", "tests/data/gltf/RiggedFigure.gltf", "assets/astronaut.glb"}) {
+  for (const char* file :
+       {"tests/data/gltf/Fox.gltf", "tests/data/gltf/RiggedFigure.gltf", "assets/astronaut.glb"}) {
     SCOPED_TRACE(file);
     const Model m = load(file);
     for (const Clip& clip : m.clips)
@@ -62,8 +69,10 @@ TEST(Animation, PosesAtKeyframesEqualTheKeys) {
         for (std::size_t k = 0; k < ch.times.size(); ++k) {
           const Pose p = sampleClip(m, clip, ch.times[k], Wrap::Clamp);
           const glm::vec4 want = channelValue(ch, k), got = poseValue(p, ch);
-          if (ch.path == TargetPath::Rotation) ASSERT_GT(std::abs(glm::dot(want, got)), 1.0f - 1e-6f) << clip.name << " key " << k;
-          else ASSERT_LT(glm::length(want - got), 1e-5f) << clip.name << " key " << k;
+          if (ch.path == TargetPath::Rotation)
+            ASSERT_GT(std::abs(glm::dot(want, got)), 1.0f - 1e-6f) << clip.name << " key " << k;
+          else
+            ASSERT_LT(glm::length(want - got), 1e-5f) << clip.name << " key " << k;
         }
   }
 }
@@ -78,7 +87,8 @@ TEST(Animation, LinearMidpointsSlerpAndLerp) {
       const glm::vec4 a = channelValue(ch, k), b = channelValue(ch, k + 1);
       if (ch.path == TargetPath::Rotation) {
         glm::quat qa(a.w, a.x, a.y, a.z), qb(b.w, b.x, b.y, b.z);
-        if (glm::dot(qa, qb) < 0) qb = -qb;
+        if (glm::dot(qa, qb) < 0)
+          qb = -qb;
         const glm::quat want = glm::normalize(qa + qb); // the slerp midpoint bisects the arc
         ASSERT_GT(std::abs(glm::dot(want, glm::quat(got.w, got.x, got.y, got.z))), 1.0f - 1e-6f);
       } else {
@@ -119,10 +129,10 @@ TEST(Animation, CubicSplineFollowsTheGltfHermiteFormula) {
   const Model m = oneChannelModel(ch);
   for (float t : {0.5f, 0.9f, 1.5f, 2.2f, 2.5f}) {
     const float td = 2.0f, s = (t - 0.5f) / td;
-    const float h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s, h01 = -2 * s * s * s + 3 * s * s,
-                h11 = s * s * s - s * s;
-    const glm::vec3 want = h00 * glm::vec3(1, 2, 3) + h10 * td * glm::vec3(4, -2, 0) + h01 * glm::vec3(3, 0, 1) +
-                           h11 * td * glm::vec3(-1, 6, 2);
+    const float h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s,
+                h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+    const glm::vec3 want = h00 * glm::vec3(1, 2, 3) + h10 * td * glm::vec3(4, -2, 0) +
+                           h01 * glm::vec3(3, 0, 1) + h11 * td * glm::vec3(-1, 6, 2);
     const glm::vec3 got = sampleClip(m, m.clips[0], t, Wrap::Clamp).local[0].translation;
     EXPECT_LT(glm::length(got - want), 1e-5f) << "t=" << t;
   }
@@ -141,14 +151,16 @@ TEST(Animation, BlendEndsAreTheInputs) {
   const Pose a = sampleClip(m, m.clips[0], 0.3f, Wrap::Loop), b = sampleClip(m, m.clips[1], 0.6f, Wrap::Loop);
   Pose out;
   blendPoses(a, b, 0.0f, out);
-  for (std::size_t i = 0; i < a.local.size(); ++i) EXPECT_GT(std::abs(glm::dot(out.local[i].rotation, a.local[i].rotation)), 1 - 1e-6f);
+  for (std::size_t i = 0; i < a.local.size(); ++i)
+    EXPECT_GT(std::abs(glm::dot(out.local[i].rotation, a.local[i].rotation)), 1 - 1e-6f);
   blendPoses(a, b, 1.0f, out);
-  for (std::size_t i = 0; i < a.local.size(); ++i) EXPECT_LT(glm::length(out.local[i].translation - b.local[i].translation), 1e-6f);
+  for (std::size_t i = 0; i < a.local.size(); ++i)
+    EXPECT_LT(glm::length(out.local[i].translation - b.local[i].translation), 1e-6f);
 }
 
 TEST(CpuSkinning, BindPoseReproducesTheBindMesh) {
-  for (const char* file : {"tests/data/gltf/Fox.gltf", "tests/data/gltf/RiggedFigure.gltf", "tests/data/gltf/RiggedSimple.gltf",
-                           "assets/astronaut.glb"}) {
+  for (const char* file : {"tests/data/gltf/Fox.gltf", "tests/data/gltf/RiggedFigure.gltf",
+                           "tests/data/gltf/RiggedSimple.gltf", "assets/astronaut.glb"}) {
     SCOPED_TRACE(file);
     const Model m = load(file);
     const SkinnedMesh s = skinModel(m, restPose(m));
@@ -159,13 +171,16 @@ TEST(CpuSkinning, BindPoseReproducesTheBindMesh) {
     skinMatrices(m, 0, globals, mats);
     const glm::mat4 c = mats[0];
     for (const glm::mat4& x : mats)
-      for (int k = 0; k < 4; ++k) ASSERT_LT(glm::length(x[k] - c[k]), 1e-4f);
+      for (int k = 0; k < 4; ++k)
+        ASSERT_LT(glm::length(x[k] - c[k]), 1e-4f);
     const glm::mat3 cn = glm::transpose(glm::inverse(glm::mat3(c)));
     float scale = 0.0f;
-    for (const glm::vec4& p : m.positions) scale = std::max(scale, glm::length(glm::vec3(p)));
+    for (const glm::vec4& p : m.positions)
+      scale = std::max(scale, glm::length(glm::vec3(p)));
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
       ASSERT_LT(glm::length(s.positions[v] - c * m.positions[v]), 1e-4f * scale) << "vertex " << v;
-      ASSERT_GT(glm::dot(glm::vec3(s.normals[v]), glm::normalize(cn * glm::vec3(m.normals[v]))), 0.9999f) << "vertex " << v;
+      ASSERT_GT(glm::dot(glm::vec3(s.normals[v]), glm::normalize(cn * glm::vec3(m.normals[v]))), 0.9999f)
+          << "vertex " << v;
     }
   }
 }
@@ -189,10 +204,13 @@ TEST(FallbackFigure, IsAValidSkinnedModel) {
   EXPECT_EQ(m.positions.size(), m.normals.size());
   EXPECT_EQ(m.positions.size(), m.weights.size());
   EXPECT_EQ(m.indices.size() % 3, 0u);
-  for (std::uint32_t i : m.indices) ASSERT_LT(i, m.positions.size());
-  for (const glm::uvec4& j : m.joints) ASSERT_EQ(j.x, 0u);
+  for (std::uint32_t i : m.indices)
+    ASSERT_LT(i, m.positions.size());
+  for (const glm::uvec4& j : m.joints)
+    ASSERT_EQ(j.x, 0u);
   float lo = 1e9f, hi = -1e9f;
-  for (const glm::vec4& p : m.positions) lo = std::min(lo, p.y), hi = std::max(hi, p.y);
+  for (const glm::vec4& p : m.positions)
+    lo = std::min(lo, p.y), hi = std::max(hi, p.y);
   EXPECT_NEAR(lo, 0.0f, 1e-4f);
   EXPECT_NEAR(hi, 1.8f, 1e-4f);
   ASSERT_GE(m.findClip("Idle"), 0);

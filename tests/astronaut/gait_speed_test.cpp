@@ -10,11 +10,13 @@
 using namespace terranaut;
 
 TEST(GaitSpeed, ControllerSpeedsPlayClipsWithoutSliding) {
-  const auto model = astronaut::loadModel((terranaut::testing::sourceDir() / "assets/astronaut.glb").string(), {});
+  const auto model =
+      astronaut::loadModel((terranaut::testing::sourceDir() / "assets/astronaut.glb").string(), {});
   for (bool running : {false, true}) {
     astronaut::AnimationStateMachine sm(model);
     const float speed = running ? game::kRunSpeed : game::kWalkSpeed;
-    for (int i = 0; i < 120; ++i) sm.update({true, false, speed, running}, game::kFixedDt);
+    for (int i = 0; i < 120; ++i)
+      sm.update({true, false, speed, running}, game::kFixedDt);
     const auto state = running ? astronaut::GaitState::Run : astronaut::GaitState::Walk;
     ASSERT_EQ(sm.state(), state);
     EXPECT_NEAR(sm.playbackRate() * sm.naturalSpeed(state), speed, 0.01f * speed)

@@ -79,7 +79,8 @@ TEST(GltfLimits, NodeChainsAreLinearAndCapped) {
   const int chain = int(kMaxNodes) - 3;
   for (int i = 0; i < chain; ++i) {
     json n = {{"name", "c"}};
-    if (i + 1 < chain) n["children"] = {3 + i + 1};
+    if (i + 1 < chain)
+      n["children"] = {3 + i + 1};
     d["nodes"].push_back(n);
   }
   d["nodes"][0]["children"].push_back(3);
@@ -97,14 +98,18 @@ TEST(GltfLimits, NodeChainsAreLinearAndCapped) {
 TEST(GltfLimits, CountsAndStridesAreChecked) {
   json d = base();
   d["bufferViews"][0]["byteStride"] = -4;
-  EXPECT_HAS(loadError("negative_stride.gltf", d.dump()), "bufferViews[0].byteStride must be a non-negative integer, got '-4'");
+  EXPECT_HAS(loadError("negative_stride.gltf", d.dump()),
+             "bufferViews[0].byteStride must be a non-negative integer, got '-4'");
   d = base();
   d["accessors"][0]["count"] = kMaxAccessorCount + 1;
-  EXPECT_HAS(loadError("huge_accessor.gltf", d.dump()), "accessors[0].count 16777217 is more than the limit of 16777216");
+  EXPECT_HAS(loadError("huge_accessor.gltf", d.dump()),
+             "accessors[0].count 16777217 is more than the limit of 16777216");
   d = base();
   d["skins"][0]["joints"] = json::array();
-  for (std::uint64_t i = 0; i <= kMaxJointsPerSkin; ++i) d["skins"][0]["joints"].push_back(0);
-  EXPECT_HAS(loadError("many_joints.gltf", d.dump()), "skins[0] has 1025 joints, more than the limit of 1024");
+  for (std::uint64_t i = 0; i <= kMaxJointsPerSkin; ++i)
+    d["skins"][0]["joints"].push_back(0);
+  EXPECT_HAS(loadError("many_joints.gltf", d.dump()),
+             "skins[0] has 1025 joints, more than the limit of 1024");
   d = base();
   d["buffers"][0]["byteLength"] = (kMaxBufferBytes) + 1;
   EXPECT_HAS(loadError("huge_buffer.gltf", d.dump()), "more than the limit of 256 MiB in all");
@@ -117,7 +122,8 @@ TEST(GltfLimits, UnsupportedVersionsExtensionsAndEmptyModelsAreRefused) {
   d = base();
   d["extensionsUsed"] = {"KHR_draco_mesh_compression"};
   d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-  EXPECT_HAS(loadError("draco.gltf", d.dump()), "requires extension 'KHR_draco_mesh_compression', which this loader does not support");
+  EXPECT_HAS(loadError("draco.gltf", d.dump()),
+             "requires extension 'KHR_draco_mesh_compression', which this loader does not support");
   d = base();
   d["nodes"][1].erase("mesh");
   d["nodes"][1].erase("skin");
@@ -130,7 +136,8 @@ TEST(GltfLimits, DataUrisNeedValidBase64) {
   std::string uri = d["buffers"][0]["uri"];
   uri[uri.size() - 10] = '*';
   d["buffers"][0]["uri"] = uri;
-  EXPECT_HAS(loadError("bad_base64.gltf", d.dump()), "buffers[0].uri: data URI has invalid base64 character '*' at offset");
+  EXPECT_HAS(loadError("bad_base64.gltf", d.dump()),
+             "buffers[0].uri: data URI has invalid base64 character '*' at offset");
   d = base();
   d["buffers"][0]["uri"] = "data:application/octet-stream;base64,AAAAA";
   EXPECT_HAS(loadError("short_base64.gltf", d.dump()), "bad length");
@@ -161,7 +168,8 @@ TEST(GltfLimits, BufferFilesMustBeRegularAndBounded) {
   const fs::path fifo = dir() / "buffer.fifo";
   fs::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_HAS(loadError("fifo.gltf", withBuffer("buffer.fifo")), "is a FIFO, not a regular file"); // used to block forever
+  EXPECT_HAS(loadError("fifo.gltf", withBuffer("buffer.fifo")),
+             "is a FIFO, not a regular file"); // used to block forever
   fs::remove(fifo);
   fs::create_directories(dir() / "adir");
   EXPECT_HAS(loadError("dir_buffer.gltf", withBuffer("adir")), "is a directory");
@@ -191,13 +199,17 @@ namespace {
 std::uint32_t crc32(const unsigned char* p, std::size_t n, std::uint32_t c = 0xFFFFFFFFu) {
   for (std::size_t i = 0; i < n; ++i) {
     c ^= p[i];
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    for (int k = 0; k < 8; ++k)
+      c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
   }
   return c;
 }
 
 void chunk(std::string& png, const char* type, const std::string& data) {
-  auto be32 = [&](std::uint32_t v) { for (int s = 24; s >= 0; s -= 8) png.push_back(char((v >> s) & 0xFF)); };
+  auto be32 = [&](std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8)
+      png.push_back(char((v >> s) & 0xFF));
+  };
   be32(std::uint32_t(data.size()));
   const std::string body = std::string(type, 4) + data;
   png += body;
@@ -209,7 +221,8 @@ std::string pngHeader(std::uint32_t w, std::uint32_t h) {
   std::string png = "\x89PNG\r\n\x1a\n";
   std::string ihdr;
   for (std::uint32_t v : {w, h})
-    for (int s = 24; s >= 0; s -= 8) ihdr.push_back(char((v >> s) & 0xFF));
+    for (int s = 24; s >= 0; s -= 8)
+      ihdr.push_back(char((v >> s) & 0xFF));
   ihdr += std::string("\x08\x06\x00\x00\x00", 5);
   chunk(png, "IHDR", ihdr);
   chunk(png, "IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8));
@@ -225,7 +238,8 @@ TEST(GltfLimits, ImagesAreSizeCheckedBeforeDecoding) {
   json d = base();
   d["images"] = {{{"uri", "huge.png"}}};
   d["textures"] = {{{"source", 0}}};
-  EXPECT_HAS(loadError("huge_image.gltf", d.dump()), "images[0] is 16000x16000, larger than the limit of 4096x4096");
+  EXPECT_HAS(loadError("huge_image.gltf", d.dump()),
+             "images[0] is 16000x16000, larger than the limit of 4096x4096");
   std::ofstream(dir() / "not_an_image.png", std::ios::binary) << "hello";
   d["images"] = {{{"uri", "not_an_image.png"}}};
   EXPECT_HAS(loadError("bad_image.gltf", d.dump()), "images[0] is not a decodable image");

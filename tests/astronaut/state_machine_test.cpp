@@ -51,10 +51,13 @@ TEST(StateMachine, MeasuredClipSpeedsMatchTheDesign) {
 
 TEST(StateMachine, ScriptedGaitIdleWalkRunJumpIdleWithContinuousCrossfades) {
   AnimationStateMachine sm(astronaut());
-  struct Segment { GaitInput in; int frames; };
+  struct Segment {
+    GaitInput in;
+    int frames;
+  };
   const Segment script[] = {
-      {{true, false, 0.0f, false}, 60},  {{true, false, 0.8f, false}, 90}, {{true, false, 2.5f, true}, 90},
-      {{true, true, 2.5f, true}, 6},     {{false, false, 2.5f, true}, 40}, {{true, false, 0.0f, false}, 150},
+      {{true, false, 0.0f, false}, 60}, {{true, false, 0.8f, false}, 90}, {{true, false, 2.5f, true}, 90},
+      {{true, true, 2.5f, true}, 6},    {{false, false, 2.5f, true}, 40}, {{true, false, 0.0f, false}, 150},
   };
   std::vector<GaitState> visited;
   Pose previous = sm.pose();
@@ -64,7 +67,8 @@ TEST(StateMachine, ScriptedGaitIdleWalkRunJumpIdleWithContinuousCrossfades) {
       const GaitState before = sm.state();
       const float weightBefore = sm.fadeWeight();
       sm.update(seg.in, kDt);
-      if (visited.empty() || visited.back() != sm.state()) visited.push_back(sm.state());
+      if (visited.empty() || visited.back() != sm.state())
+        visited.push_back(sm.state());
       const float step = poseDistance(previous, sm.pose());
       if (sm.state() != before) {
         EXPECT_LT(sm.fadeWeight(), 0.05f); // a transition starts a fresh crossfade
@@ -76,8 +80,8 @@ TEST(StateMachine, ScriptedGaitIdleWalkRunJumpIdleWithContinuousCrossfades) {
       previous = sm.pose();
     }
   }
-  EXPECT_EQ(visited, (std::vector<GaitState>{GaitState::Idle, GaitState::Walk, GaitState::Run, GaitState::Jump,
-                                             GaitState::Idle}));
+  EXPECT_EQ(visited, (std::vector<GaitState>{GaitState::Idle, GaitState::Walk, GaitState::Run,
+                                             GaitState::Jump, GaitState::Idle}));
   EXPECT_EQ(sm.fadeWeight(), 1.0f);
   // No pops: a transition frame moves less than a normal frame of motion, and no frame moves more
   // than the fastest frame of the clips themselves (played up to 10% fast).
@@ -85,15 +89,18 @@ TEST(StateMachine, ScriptedGaitIdleWalkRunJumpIdleWithContinuousCrossfades) {
   const Model& m = astronaut();
   for (const Clip& c : m.clips)
     for (float t = 0.0f; t < c.duration; t += kDt)
-      clipMax = std::max(clipMax, poseDistance(sampleClip(m, c, t, Wrap::Clamp), sampleClip(m, c, t + 1.1f * kDt, Wrap::Clamp)));
+      clipMax = std::max(clipMax, poseDistance(sampleClip(m, c, t, Wrap::Clamp),
+                                               sampleClip(m, c, t + 1.1f * kDt, Wrap::Clamp)));
   EXPECT_LT(maxTransitionStep, 0.01f);
   EXPECT_LE(maxStep, clipMax * 1.1f);
 }
 
 TEST(StateMachine, CrossfadeStartingMidCrossfadeBlendsFromTheShownPose) {
   AnimationStateMachine sm(astronaut());
-  for (int f = 0; f < 60; ++f) sm.update({true, false, 2.5f, true}, kDt); // settle into Run
-  for (int f = 0; f < 5; ++f) sm.update({true, false, 0.0f, false}, kDt); // half-way to Idle
+  for (int f = 0; f < 60; ++f)
+    sm.update({true, false, 2.5f, true}, kDt); // settle into Run
+  for (int f = 0; f < 5; ++f)
+    sm.update({true, false, 0.0f, false}, kDt); // half-way to Idle
   const Pose shown = sm.pose();
   sm.update({true, false, 0.8f, false}, kDt); // to Walk, mid-crossfade
   EXPECT_EQ(sm.state(), GaitState::Walk);
@@ -136,7 +143,8 @@ TEST(MakeAstronaut, OutputEqualsTheCommittedAsset) {
   ASSERT_EQ(runCommand(tool.string() + " " + out.string(), &log), 0) << log;
   const std::string committed = readAll(sourceDir() / "assets/astronaut.glb"), fresh = readAll(out);
   ASSERT_FALSE(committed.empty());
-  EXPECT_TRUE(fresh == committed) << "assets/astronaut.glb is stale: rerun make_astronaut assets/astronaut.glb";
+  EXPECT_TRUE(fresh == committed)
+      << "assets/astronaut.glb is stale: rerun make_astronaut assets/astronaut.glb";
 }
 
 TEST(MakeAstronaut, PassesTheKhronosValidator) {
@@ -144,7 +152,8 @@ TEST(MakeAstronaut, PassesTheKhronosValidator) {
   if (!fs::exists(dir / "node_modules/gltf-validator") || runCommand("node --version") != 0)
     GTEST_SKIP() << "node or gltf-validator missing: run `npm ci --prefix tools/gltf-validate`";
   std::string log;
-  const int rc = runCommand("node " + (dir / "validate.js").string() + " " + (sourceDir() / "assets/astronaut.glb").string(), &log);
+  const int rc = runCommand(
+      "node " + (dir / "validate.js").string() + " " + (sourceDir() / "assets/astronaut.glb").string(), &log);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("0 errors, 0 warnings"), std::string::npos) << log;
 }

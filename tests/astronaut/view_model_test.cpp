@@ -21,8 +21,8 @@ namespace {
 constexpr glm::ivec2 kSize{256, 256};
 
 struct ViewModelFixture {
-  explicit ViewModelFixture(const std::string& file, const std::string& clip = {}, std::optional<float> time = {},
-                            app::DebugView view = app::DebugView::Final) {
+  explicit ViewModelFixture(const std::string& file, const std::string& clip = {},
+                            std::optional<float> time = {}, app::DebugView view = app::DebugView::Final) {
     options.viewModel = file.empty() || file[0] == '/' ? file : (sourceDir() / file).string();
     options.clip = clip;
     options.time = time;
@@ -46,7 +46,9 @@ struct GoldenCase {
   const char* clip;
   float time;
 };
-void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const GoldenCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class ViewModelGolden : public ::testing::TestWithParam<GoldenCase> {};
 
@@ -59,19 +61,19 @@ TEST_P(ViewModelGolden, MatchesGolden) {
   EXPECT_NO_GL_ERRORS();
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Clips, ViewModelGolden,
-    ::testing::Values(GoldenCase{"idle", "assets/astronaut.glb", "Idle", 0.8f},
-                      GoldenCase{"walk", "assets/astronaut.glb", "Walk", 0.25f},
-                      GoldenCase{"run", "assets/astronaut.glb", "Run", 0.2f},
-                      GoldenCase{"jump", "assets/astronaut.glb", "Jump", 0.45f},
-                      GoldenCase{"fox_walk", "tests/data/gltf/Fox.gltf", "Walk", 0.3f},
-                      GoldenCase{"rigged_figure", "tests/data/gltf/RiggedFigure.gltf", "", 0.6f}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Clips, ViewModelGolden,
+                         ::testing::Values(GoldenCase{"idle", "assets/astronaut.glb", "Idle", 0.8f},
+                                           GoldenCase{"walk", "assets/astronaut.glb", "Walk", 0.25f},
+                                           GoldenCase{"run", "assets/astronaut.glb", "Run", 0.2f},
+                                           GoldenCase{"jump", "assets/astronaut.glb", "Jump", 0.45f},
+                                           GoldenCase{"fox_walk", "tests/data/gltf/Fox.gltf", "Walk", 0.3f},
+                                           GoldenCase{"rigged_figure", "tests/data/gltf/RiggedFigure.gltf",
+                                                      "", 0.6f}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Reads the G-buffer's motion and albedo of every frame (a read-only pass after the frame).
 struct GBufferProbe {
-  std::vector<float> motion;   // rg per pixel
+  std::vector<float> motion; // rg per pixel
   std::vector<std::uint8_t> albedo;
   void attach(passes::Renderer& r) {
     r.setReadback([this](render_graph::RenderGraph& graph, const passes::FrameResources& frame) {
@@ -89,8 +91,8 @@ struct GBufferProbe {
           [this](const Data& d, render_graph::PassResources& res) {
             motion.resize(std::size_t(kSize.x) * kSize.y * 2);
             albedo.resize(std::size_t(kSize.x) * kSize.y * 4);
-            glGetTextureImage(res.texture(d.motion), 0, GL_RG, GL_FLOAT, GLsizei(motion.size() * sizeof(float)),
-                              motion.data());
+            glGetTextureImage(res.texture(d.motion), 0, GL_RG, GL_FLOAT,
+                              GLsizei(motion.size() * sizeof(float)), motion.data());
             glGetTextureImage(res.texture(d.albedo), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(albedo.size()),
                               albedo.data());
           });
@@ -100,7 +102,8 @@ struct GBufferProbe {
   int movingPixels(float eps) const {
     int n = 0;
     for (std::size_t i = 0; i + 1 < motion.size(); i += 2)
-      if (std::hypot(motion[i], motion[i + 1]) > eps) ++n;
+      if (std::hypot(motion[i], motion[i + 1]) > eps)
+        ++n;
     return n;
   }
 };
@@ -122,7 +125,8 @@ TEST(ViewModel, MotionVectorsOnTheAnimatedModelOnly) {
   for (std::size_t p = 0; p < probe.albedo.size() / 4; ++p) {
     const std::uint8_t* a = &probe.albedo[p * 4];
     const bool ground = a[0] == 107 && a[1] == 107 && a[2] == 107;
-    if (ground && std::hypot(probe.motion[p * 2], probe.motion[p * 2 + 1]) > 1e-5f) ++movingGround;
+    if (ground && std::hypot(probe.motion[p * 2], probe.motion[p * 2 + 1]) > 1e-5f)
+      ++movingGround;
   }
   EXPECT_EQ(movingGround, 0);
   // Freezing time: the same pose twice gives zero motion everywhere.
@@ -131,7 +135,8 @@ TEST(ViewModel, MotionVectorsOnTheAnimatedModelOnly) {
   still.attach(frozen.scene->renderer());
   frozen.render();
   frozen.render();
-  EXPECT_GT(std::count_if(still.albedo.begin(), still.albedo.end(), [](std::uint8_t v) { return v > 0; }), 1000);
+  EXPECT_GT(std::count_if(still.albedo.begin(), still.albedo.end(), [](std::uint8_t v) { return v > 0; }),
+            1000);
   EXPECT_EQ(still.movingPixels(1e-5f), 0);
   EXPECT_NO_GL_ERRORS();
 }
@@ -141,7 +146,9 @@ TEST(ViewModel, SkinningPassRunsBeforeShadowsAndGBuffer) {
   ViewModelFixture f("tests/data/gltf/Fox.gltf", "Walk", 0.3f);
   f.render();
   const std::vector<std::string> order = f.scene->renderer().lastExecutionOrder();
-  const auto at = [&](const char* name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
+  const auto at = [&](const char* name) {
+    return std::find(order.begin(), order.end(), name) - order.begin();
+  };
   ASSERT_LT(at("Astronaut.skin"), std::ptrdiff_t(order.size()));
   EXPECT_LT(at("Astronaut.skin"), at("Shadow.cascade0"));
   EXPECT_LT(at("Astronaut.skin"), at("GBuffer"));

@@ -2,10 +2,10 @@
 // from the graph's FinishCpu mode (glFinish around each pass): llvmpipe's timer queries are not
 // meaningful. Counters report the median ms of each pass over the run.
 #include "gl/shader_loader.h"
-#include "terranaut_paths.h"
 #include "passes/renderer.h"
 #include "passes/test_sphere_drawer.h"
 #include "platform/gl_context.h"
+#include "terranaut_paths.h"
 
 #include "bench/bench_gl.h"
 
@@ -31,8 +31,9 @@ void BM_LightingFrame(benchmark::State& state) {
                                                         : render_graph::TimingMode::FinishCpu;
   o.shadowResolution = static_cast<int>(state.range(2));
   passes::Renderer renderer(loader, size, o);
-  passes::TestSphereDrawer spheres(loader, {{glm::vec3(0.0f), 20.0f, glm::vec3(0.45f, 0.55f, 0.35f), 0.85f, 0.0f, {64, 128}},
-                                            {glm::vec3(0.0f, 21.7f, 0.0f), 1.8f, glm::vec3(0.8f, 0.35f, 0.25f), 0.35f, 0.0f, {24, 48}}});
+  passes::TestSphereDrawer spheres(
+      loader, {{glm::vec3(0.0f), 20.0f, glm::vec3(0.45f, 0.55f, 0.35f), 0.85f, 0.0f, {64, 128}},
+               {glm::vec3(0.0f, 21.7f, 0.0f), 1.8f, glm::vec3(0.8f, 0.35f, 0.25f), 0.35f, 0.0f, {24, 48}}});
   renderer.addGeometry(&spheres);
   passes::FrameInputs in;
   in.camera.position = glm::vec3(1.5f, 25.0f, 9.0f);
@@ -49,5 +50,10 @@ void BM_LightingFrame(benchmark::State& state) {
   for (const std::string& name : renderer.stats().names())
     state.counters[name + "_ms"] = renderer.stats().summary(name).gpu.medianMs;
 }
-BENCHMARK(BM_LightingFrame)->Args({640, 360, 1024})->Args({640, 360, 2048})->Args({1920, 1080, 2048})->Unit(benchmark::kMillisecond)->Iterations(30);
+BENCHMARK(BM_LightingFrame)
+    ->Args({640, 360, 1024})
+    ->Args({640, 360, 2048})
+    ->Args({1920, 1080, 2048})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
 } // namespace

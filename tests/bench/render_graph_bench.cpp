@@ -16,9 +16,10 @@ struct PassData {
   BufferHandle buf;
 };
 
-const char* const kNames[] = {"ProbeMC",   "Shadow0",   "Shadow1",  "Shadow2",   "Shadow3",  "GBuffer",  "Skinned",
-                              "GTAO",      "GTAOBlur",  "Sky",      "Lighting",  "Exposure", "Gizmo",    "Clouds",
-                              "TAA",       "BloomDown", "BloomUp",  "Composite", "Hud",      "Present"};
+const char* const kNames[] = {"ProbeMC",   "Shadow0",  "Shadow1",   "Shadow2",  "Shadow3",
+                              "GBuffer",   "Skinned",  "GTAO",      "GTAOBlur", "Sky",
+                              "Lighting",  "Exposure", "Gizmo",     "Clouds",   "TAA",
+                              "BloomDown", "BloomUp",  "Composite", "Hud",      "Present"};
 
 void buildFrame(RenderGraph& g, std::uint32_t backbufferId, std::uint32_t indirectId) {
   const TextureDesc hdr{GL_TEXTURE_2D, GL_RGBA16F, 1920, 1080, 1, 1};
@@ -28,29 +29,33 @@ void buildFrame(RenderGraph& g, std::uint32_t backbufferId, std::uint32_t indire
   TextureHandle cur{};
   TextureHandle shadowMap{};
   for (int i = 0; i < 20; ++i) {
-    g.addPass<PassData>(kNames[i],
-                        [&](PassBuilder& b, PassData& d) {
-                          if (i == 0) {
-                            d.buf = indirect = b.write(indirect, Usage::SsboWrite);
-                          } else if (i <= 4) {
-                            b.read(indirect, Usage::IndirectArgs);
-                            if (i == 1) shadowMap = b.create("shadow", shadow);
-                            d.out = shadowMap = b.write(shadowMap, Usage::DepthAttachment);
-                          } else if (i == 5) {
-                            b.read(indirect, Usage::IndirectArgs);
-                            d.out = cur = b.write(b.create("gbuffer", hdr), Usage::ColorAttachment);
-                          } else if (i == 19) {
-                            d.in = b.read(cur, Usage::Sampled);
-                            d.out = back = b.write(back, Usage::ColorAttachment);
-                          } else {
-                            d.in = b.read(cur, Usage::Sampled);
-                            if (i == 10) b.read(shadowMap, Usage::Sampled);
-                            d.out = cur = b.write(b.create(kNames[i], hdr), i % 3 ? Usage::StorageWrite : Usage::ColorAttachment);
-                          }
-                        },
-                        [](const PassData& d, PassResources& r) {
-                          benchmark::DoNotOptimize(d.out.valid() ? r.texture(d.out) : r.buffer(d.buf));
-                        });
+    g.addPass<PassData>(
+        kNames[i],
+        [&](PassBuilder& b, PassData& d) {
+          if (i == 0) {
+            d.buf = indirect = b.write(indirect, Usage::SsboWrite);
+          } else if (i <= 4) {
+            b.read(indirect, Usage::IndirectArgs);
+            if (i == 1)
+              shadowMap = b.create("shadow", shadow);
+            d.out = shadowMap = b.write(shadowMap, Usage::DepthAttachment);
+          } else if (i == 5) {
+            b.read(indirect, Usage::IndirectArgs);
+            d.out = cur = b.write(b.create("gbuffer", hdr), Usage::ColorAttachment);
+          } else if (i == 19) {
+            d.in = b.read(cur, Usage::Sampled);
+            d.out = back = b.write(back, Usage::ColorAttachment);
+          } else {
+            d.in = b.read(cur, Usage::Sampled);
+            if (i == 10)
+              b.read(shadowMap, Usage::Sampled);
+            d.out = cur =
+                b.write(b.create(kNames[i], hdr), i % 3 ? Usage::StorageWrite : Usage::ColorAttachment);
+          }
+        },
+        [](const PassData& d, PassResources& r) {
+          benchmark::DoNotOptimize(d.out.valid() ? r.texture(d.out) : r.buffer(d.buf));
+        });
   }
 }
 

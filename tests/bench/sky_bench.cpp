@@ -1,10 +1,10 @@
 // Sky and IBL costs on the headless context: atmosphere LUT rebuild, per-frame sky at 640x360, and
 // the DynamicSky bake. Wall-clocked with glFinish on both sides (llvmpipe's timer queries lie).
 #include "gl/shader_loader.h"
-#include "terranaut_paths.h"
 #include "passes/dynamic_sky.h"
 #include "passes/frame_inputs.h"
 #include "platform/gl_context.h"
+#include "terranaut_paths.h"
 
 #include "bench/bench_gl.h"
 
@@ -19,7 +19,8 @@ namespace {
 using namespace terranaut;
 
 void BM_AtmosphereLuts(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   passes::Atmosphere atm(loader);
   bench::timeFinished(state, [&] {
@@ -30,7 +31,8 @@ void BM_AtmosphereLuts(benchmark::State& state) {
 BENCHMARK(BM_AtmosphereLuts)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void BM_DynamicSkyBake(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   passes::Atmosphere atm(loader);
   passes::DynamicSky sky(loader, atm);
@@ -41,7 +43,8 @@ void BM_DynamicSkyBake(benchmark::State& state) {
 BENCHMARK(BM_DynamicSkyBake)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void BM_SkyFrame(benchmark::State& state) {
-  if (!bench::glContext()) return state.SkipWithError("no headless GL context");
+  if (!bench::glContext())
+    return state.SkipWithError("no headless GL context");
   gl::ShaderLoader loader(std::string(TERRANAUT_SOURCE_DIR) + "/glsl");
   passes::Atmosphere atm(loader);
   atm.updateLutsIfDirty();

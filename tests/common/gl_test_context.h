@@ -23,16 +23,17 @@ const gl::ShaderLoader& shaderLoader();
 std::string rendererTag(); // "renderer | version" for golden sidecars
 
 // Usage: REQUIRE_GL(); at the start of a GL test.
-#define REQUIRE_GL()                                                                                       \
-  do {                                                                                                     \
-    if (!::terranaut::testing::glEnv()) FAIL() << "no headless GL context (egl or osmesa) available";      \
-    ::terranaut::gl::resetDebugCounts();                                                                   \
+#define REQUIRE_GL()                                                                                         \
+  do {                                                                                                       \
+    if (!::terranaut::testing::glEnv())                                                                      \
+      FAIL() << "no headless GL context (egl or osmesa) available";                                          \
+    ::terranaut::gl::resetDebugCounts();                                                                     \
   } while (0)
 
-#define EXPECT_NO_GL_ERRORS()                                                                              \
-  do {                                                                                                     \
-    glFinish();                                                                                            \
-    EXPECT_EQ(::terranaut::gl::debugErrorCount(), 0) << ::terranaut::gl::lastDebugError();                \
+#define EXPECT_NO_GL_ERRORS()                                                                                \
+  do {                                                                                                       \
+    glFinish();                                                                                              \
+    EXPECT_EQ(::terranaut::gl::debugErrorCount(), 0) << ::terranaut::gl::lastDebugError();                   \
   } while (0)
 
 } // namespace terranaut::testing

@@ -25,15 +25,19 @@ std::filesystem::path& outputOverride() {
 }
 
 std::string resolveRenderer(const std::string& arg) {
-  if (!arg.empty()) return arg;
-  if (!rendererSetting().empty()) return rendererSetting();
-  if (const char* env = std::getenv("TERRANAUT_GL_RENDERER"); env && *env) return env;
+  if (!arg.empty())
+    return arg;
+  if (!rendererSetting().empty())
+    return rendererSetting();
+  if (const char* env = std::getenv("TERRANAUT_GL_RENDERER"); env && *env)
+    return env;
   return "unknown";
 }
 
 std::string readText(const std::filesystem::path& p) {
   std::ifstream in(p);
-  if (!in) return {};
+  if (!in)
+    return {};
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -44,9 +48,11 @@ std::string cpuVendor() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind("vendor_id", 0) != 0) continue;
+    if (line.rfind("vendor_id", 0) != 0)
+      continue;
     size_t colon = line.find(':');
-    if (colon == std::string::npos) break;
+    if (colon == std::string::npos)
+      break;
     size_t start = line.find_first_not_of(" \t", colon + 1);
     return start == std::string::npos ? "unknown" : line.substr(start);
   }
@@ -60,7 +66,9 @@ void removeQuietly(const std::filesystem::path& p) {
 
 } // namespace
 
-void setGoldenRenderer(std::string renderer) { rendererSetting() = std::move(renderer); }
+void setGoldenRenderer(std::string renderer) {
+  rendererSetting() = std::move(renderer);
+}
 
 std::filesystem::path goldenDir() {
   return goldenOverride().empty() ? sourceDir() / "tests" / "golden" : goldenOverride();
@@ -75,8 +83,8 @@ void overrideGoldenDirs(std::filesystem::path golden, std::filesystem::path outp
   outputOverride() = std::move(output);
 }
 
-::testing::AssertionResult matchesGolden(const std::string& name, const app::Image& actual, GoldenTolerance tol,
-                                         const std::string& renderer) {
+::testing::AssertionResult matchesGolden(const std::string& name, const app::Image& actual,
+                                         GoldenTolerance tol, const std::string& renderer) {
   const auto goldenPath = goldenDir() / (name + ".png");
   const auto outDir = goldenOutputDir();
   const auto actualPath = outDir / (name + ".actual.png");
@@ -86,7 +94,8 @@ void overrideGoldenDirs(std::filesystem::path golden, std::filesystem::path outp
   std::string error;
   std::optional<app::Image> golden;
   std::error_code ec;
-  if (std::filesystem::exists(goldenPath, ec)) golden = app::readPng(goldenPath, &error);
+  if (std::filesystem::exists(goldenPath, ec))
+    golden = app::readPng(goldenPath, &error);
 
   std::optional<app::DiffMetrics> metrics;
   if (golden) {
@@ -128,8 +137,10 @@ void overrideGoldenDirs(std::filesystem::path golden, std::filesystem::path outp
       msg << "\n  golden made on: " << sidecar;
     msg << "\n  now: " << resolveRenderer(renderer);
   }
-  if (wroteActual) msg << "\n  actual: " << actualPath.string();
-  else msg << "\n  could not write the actual: " << writeError;
+  if (wroteActual)
+    msg << "\n  actual: " << actualPath.string();
+  else
+    msg << "\n  could not write the actual: " << writeError;
   msg << "\n  after looking at it: tools/promote-goldens.sh " << outDir.string();
   return ::testing::AssertionFailure() << msg.str();
 }

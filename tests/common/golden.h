@@ -16,13 +16,14 @@ namespace terranaut::testing {
 struct GoldenTolerance {
   int threshold = 5;
   double maxFraction = 0.001;
-  int maxAbs = 255;           // optional hard cap on any channel difference (255 = none)
+  int maxAbs = 255; // optional hard cap on any channel difference (255 = none)
   bool ignoreAlpha = false;
 };
 
 // The renderer that produced the actual image (e.g. "GL_RENDERER | GL_VERSION"), written with the
-// CPU vendor into <name>.renderer.txt beside the actual, so the promoted golden records both. Resolution order: the argument of matchesGolden, then
-// setGoldenRenderer(), then $TERRANAUT_GL_RENDERER, then "unknown".
+// CPU vendor into <name>.renderer.txt beside the actual, so the promoted golden records both. Resolution
+// order: the argument of matchesGolden, then setGoldenRenderer(), then $TERRANAUT_GL_RENDERER, then
+// "unknown".
 void setGoldenRenderer(std::string renderer);
 
 // tests/golden/ in the source tree, and <outputDir()>/golden/ for actual and diff images.

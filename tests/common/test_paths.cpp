@@ -9,7 +9,9 @@
 
 namespace terranaut::testing {
 
-std::filesystem::path sourceDir() { return TERRANAUT_SOURCE_DIR; }
+std::filesystem::path sourceDir() {
+  return TERRANAUT_SOURCE_DIR;
+}
 
 std::filesystem::path outputDir() {
   std::filesystem::path p = TERRANAUT_TEST_OUTPUT_DIR;
@@ -18,19 +20,23 @@ std::filesystem::path outputDir() {
 }
 
 std::string terranautBinary() {
-  if (const char* env = std::getenv("TERRANAUT_BIN"); env && *env) return env;
+  if (const char* env = std::getenv("TERRANAUT_BIN"); env && *env)
+    return env;
   return std::string(TERRANAUT_BINARY_DIR) + "/terranaut";
 }
 
 int runCommand(const std::string& cmd, std::string* output) {
   FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
+  if (!pipe)
+    return -1;
   std::array<char, 4096> buf{};
   std::string out;
   size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    out.append(buf.data(), n);
   int status = pclose(pipe);
-  if (output) *output = out;
+  if (output)
+    *output = out;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -7,7 +7,7 @@
 namespace terranaut::testing {
 std::filesystem::path sourceDir();
 std::filesystem::path outputDir(); // created on first use
-std::string terranautBinary();    // $TERRANAUT_BIN or <build>/terranaut
+std::string terranautBinary();     // $TERRANAUT_BIN or <build>/terranaut
 // Runs a shell command, returns its exit status (0..255) and captures stdout+stderr.
 int runCommand(const std::string& cmd, std::string* output = nullptr);
 } // namespace terranaut::testing

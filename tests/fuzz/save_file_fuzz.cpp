@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const SaveParseResult r = parseSave(file);
   if (!r.ok()) {
     bool bad = r.error.size() > 256;
-    for (unsigned char c : r.error) bad |= c < 0x20 || c == 0x7f;
+    for (unsigned char c : r.error)
+      bad |= c < 0x20 || c == 0x7f;
     if (bad) {
       std::fprintf(stderr, "bad error message (%zu bytes)\n", r.error.size());
       std::abort();
@@ -23,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const SaveHeader& h = r.data.header;
-  if (r.data.words.size() != static_cast<std::size_t>(h.grid) * h.grid * h.grid) std::abort();
+  if (r.data.words.size() != static_cast<std::size_t>(h.grid) * h.grid * h.grid)
+    std::abort();
   const SaveParseResult again = parseSave(serialiseSave(h, r.data.words, 1));
   if (!again.ok() || again.data.words != r.data.words || again.data.header.seed != h.seed ||
       again.data.header.grid != h.grid || again.data.header.encoding != h.encoding)

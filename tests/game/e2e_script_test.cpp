@@ -20,15 +20,19 @@ fs::path out(const std::string& name) {
   fs::create_directories(p);
   return p / name;
 }
-std::string script(const std::string& name) { return (tt::sourceDir() / "tests/data/scripts" / name).string(); }
+std::string script(const std::string& name) {
+  return (tt::sourceDir() / "tests/data/scripts" / name).string();
+}
 json runGame(const std::string& name, const std::string& args, int expectedExit = 0) {
   const auto state = out(name + ".json");
   fs::remove(state);
   std::string log;
   const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 96x54 " + args +
-                                    " --dump-state " + state.string(), &log);
+                                    " --dump-state " + state.string(),
+                                &log);
   EXPECT_EQ(rc, expectedExit) << log;
-  if (rc != 0) return {};
+  if (rc != 0)
+    return {};
   std::ifstream f(state);
   return json::parse(f);
 }
@@ -36,7 +40,8 @@ std::vector<json> readTrace(const fs::path& p) {
   std::vector<json> v;
   std::ifstream f(p);
   std::string line;
-  while (std::getline(f, line)) v.push_back(json::parse(line));
+  while (std::getline(f, line))
+    v.push_back(json::parse(line));
   return v;
 }
 float radius(const json& a) {
@@ -75,7 +80,8 @@ TEST(GameE2E, JumpLeavesAndReturnsToTheGround) {
   bool left = false;
   float peak = 0.0f;
   for (const auto& f : frames) {
-    if (!f["astronaut"]["grounded"].get<bool>()) left = true;
+    if (!f["astronaut"]["grounded"].get<bool>())
+      left = true;
     peak = std::max(peak, radius(f["astronaut"]) - r0);
   }
   EXPECT_TRUE(left);
@@ -116,15 +122,19 @@ TEST(GameE2E, SouthernHemisphereSpawnIsLit) {
 
 TEST(GameE2E, ExportsMeshAndDensity) {
   const auto ply = out("planet.ply"), npy = out("planet.npy");
-  json s = runGame("export", "--frames 1 --grid 32 --export-mesh " + ply.string() + " --export-density " + npy.string());
+  json s = runGame("export", "--frames 1 --grid 32 --export-mesh " + ply.string() + " --export-density " +
+                                 npy.string());
   ASSERT_TRUE(fs::exists(ply));
   ASSERT_TRUE(fs::exists(npy));
   EXPECT_EQ(fs::file_size(npy) > 32u * 32u * 32u * 4u, true);
   std::ifstream f(ply, std::ios::binary);
   std::string header, line;
-  while (std::getline(f, line) && line != "end_header") header += line + "\n";
+  while (std::getline(f, line) && line != "end_header")
+    header += line + "\n";
   EXPECT_NE(header.find("binary_little_endian"), std::string::npos);
-  EXPECT_NE(header.find("element face " + std::to_string(s["terrain_triangles"].get<int>())), std::string::npos) << header;
+  EXPECT_NE(header.find("element face " + std::to_string(s["terrain_triangles"].get<int>())),
+            std::string::npos)
+      << header;
   EXPECT_EQ(s["density"]["n"], 32);
   EXPECT_FLOAT_EQ(s["density"]["sample0_world"][0].get<float>(), -32.0f);
 }
@@ -153,8 +163,8 @@ TEST(GameE2E, DumpGraphWritesTheCompiledFrame) {
   ss << f.rdbuf();
   const std::string g = ss.str();
   EXPECT_EQ(g.rfind("digraph", 0), 0u) << g.substr(0, 80);
-  for (const char* pass : {"GBuffer", "Shadow.cascade0", "DeferredLighting", "Exposure.histogram", "Sky", "Composite",
-                           "Astronaut.skin"})
+  for (const char* pass : {"GBuffer", "Shadow.cascade0", "DeferredLighting", "Exposure.histogram", "Sky",
+                           "Composite", "Astronaut.skin"})
     EXPECT_NE(g.find(pass), std::string::npos) << pass;
   // Frame 2 has no edit: the march is not in the graph at all.
   EXPECT_EQ(g.find("PlanetMC.march"), std::string::npos);
@@ -163,9 +173,11 @@ TEST(GameE2E, DumpGraphWritesTheCompiledFrame) {
 TEST(GameE2E, BrokenAstronautFallsBackAndKeepsRunning) {
   std::string log;
   const auto state = out("fallback.json");
-  const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 64x36 --frames 2 --astronaut " +
-                                    (tt::sourceDir() / "tests/data/gltf_broken").string() + "/truncated.glb --dump-state " +
-                                    state.string(), &log);
+  const int rc = tt::runCommand(tt::terranautBinary() +
+                                    " --headless --backend egl --size 64x36 --frames 2 --astronaut " +
+                                    (tt::sourceDir() / "tests/data/gltf_broken").string() +
+                                    "/truncated.glb --dump-state " + state.string(),
+                                &log);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("truncated.glb"), std::string::npos) << log;
   EXPECT_NE(log.find("fallback"), std::string::npos) << log;
@@ -177,7 +189,10 @@ TEST(GameE2E, ViewModelRendersAModelAlone) {
   std::string log;
   ASSERT_EQ(tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 96x96 --view-model " +
                                (tt::sourceDir() / "tests/data/gltf/Fox.gltf").string() +
-                               " --clip Walk --time 0.3 --screenshot " + png.string(), &log), 0) << log;
+                               " --clip Walk --time 0.3 --screenshot " + png.string(),
+                           &log),
+            0)
+      << log;
   auto img = terranaut::app::readPng(png);
   ASSERT_TRUE(img);
   // The fox is orange: some pixels must be clearly red-dominant.
@@ -199,10 +214,11 @@ TEST(GameE2E, ViewModelOfAFileThatDoesNotLoadExits3WithoutOutputs) {
     fs::remove(png);
     fs::remove(state);
     std::string log;
-    const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 64x64 --view-model " +
-                                      (tt::sourceDir() / "tests/data/gltf_broken" / broken).string() +
-                                      " --screenshot " + png.string() + " --dump-state " + state.string(),
-                                  &log);
+    const int rc =
+        tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 64x64 --view-model " +
+                           (tt::sourceDir() / "tests/data/gltf_broken" / broken).string() + " --screenshot " +
+                           png.string() + " --dump-state " + state.string(),
+                       &log);
     EXPECT_EQ(rc, 3) << broken << ": " << log;
     EXPECT_NE(log.find(broken), std::string::npos) << log;
     EXPECT_EQ(log.find("fallback"), std::string::npos) << log;

@@ -52,7 +52,8 @@ TEST(EveryGrid, SpawnGroundingAndTheBrushInWorldUnits) {
   }
   ASSERT_EQ(centreChange.size(), 3u); // grids 64, 128, 256
   for (size_t i = 0; i < centreChange.size(); ++i)
-    EXPECT_NEAR(centreChange[i], centreChange[0], 0.25f * std::abs(centreChange[0])) << "same stroke, any grid: #" << i;
+    EXPECT_NEAR(centreChange[i], centreChange[0], 0.25f * std::abs(centreChange[0]))
+        << "same stroke, any grid: #" << i;
 }
 
 } // namespace

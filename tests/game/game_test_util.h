@@ -17,7 +17,9 @@ namespace terranaut::game::testutil {
 
 using planet::PlanetDensity;
 
-inline float sphereSdf(glm::vec3 p, float r = planet::kPlanetRadius) { return glm::length(p) - r; }
+inline float sphereSdf(glm::vec3 p, float r = planet::kPlanetRadius) {
+  return glm::length(p) - r;
+}
 
 // Oriented box: centre, orthonormal axes (a0, a1, a2) and half extents along them.
 struct Box {
@@ -33,11 +35,13 @@ struct Box {
 
 // A box resting in the local frame at unit direction dir: a0 radial, a1 = northish tangent, a2 = east.
 // Its radial extent is [radius0, radius1] measured along dir.
-inline Box radialBox(glm::vec3 dir, glm::vec3 tangent, float radius0, float radius1, float halfAlong, float halfSide) {
+inline Box radialBox(glm::vec3 dir, glm::vec3 tangent, float radius0, float radius1, float halfAlong,
+                     float halfSide) {
   glm::vec3 n = glm::normalize(dir);
   glm::vec3 t = transportTangent(tangent, n, glm::vec3(0, 1, 0));
   glm::vec3 e = glm::cross(t, n);
-  return Box{n * (0.5f * (radius0 + radius1)), n, t, e, glm::vec3(0.5f * (radius1 - radius0), halfAlong, halfSide)};
+  return Box{n * (0.5f * (radius0 + radius1)), n, t, e,
+             glm::vec3(0.5f * (radius1 - radius0), halfAlong, halfSide)};
 }
 
 // Samples f at every grid point, keeps the outer ring at the border density like generate() does.
@@ -89,6 +93,8 @@ struct Frame {
 };
 
 // Angle along the great circle through +Z and +Y (the walk plane x = 0), from +Z toward +Y.
-inline float arcAngle(glm::vec3 p) { return std::atan2(p.y, p.z); }
+inline float arcAngle(glm::vec3 p) {
+  return std::atan2(p.y, p.z);
+}
 
 } // namespace terranaut::game::testutil

@@ -22,15 +22,18 @@ TEST(Simulation, SpawnOnGeneratedPlanetIsSunwardDryHighGround) {
     const ControllerState& s = sim.controller().state();
     EXPECT_GT(glm::dot(s.up, kSpawnSunReference), 0.0f) << "seed " << seed;
     EXPECT_TRUE(s.grounded);
-    EXPECT_FALSE(sim.density().raycast(s.position + s.up * 0.25f, s.up, 60.0f).has_value()) << "under something";
+    EXPECT_FALSE(sim.density().raycast(s.position + s.up * 0.25f, s.up, 60.0f).has_value())
+        << "under something";
     EXPECT_LT(sim.density().sampleDensity(s.position - s.up * 0.5f), 0.0f) << "not standing on solid";
     EXPECT_GT(sim.density().sampleDensity(s.position + s.up * kHeadHeight), 0.0f);
     // A hilltop: higher than most of the sunward ground the scan saw.
     std::vector<float> radii;
     for (int i = 0; i < kSpawnDirections; ++i) {
       glm::vec3 d = fibonacciDirection(i, kSpawnDirections);
-      if (glm::dot(d, kSpawnSunReference) <= 0.0f) continue;
-      if (auto h = sim.density().raycast(d * 60.0f, -d, 60.0f)) radii.push_back(glm::length(h->position));
+      if (glm::dot(d, kSpawnSunReference) <= 0.0f)
+        continue;
+      if (auto h = sim.density().raycast(d * 60.0f, -d, 60.0f))
+        radii.push_back(glm::length(h->position));
     }
     std::sort(radii.begin(), radii.end());
     ASSERT_FALSE(radii.empty());
@@ -78,7 +81,8 @@ TEST(Simulation, DumpStateHasEveryField) {
   Simulation sim(o, sphereDensity());
   Frame f;
   f.hold(GLFW_KEY_W).mouse({10.0f, -5.0f});
-  for (int i = 0; i < 10; ++i) sim.step(f.state);
+  for (int i = 0; i < 10; ++i)
+    sim.step(f.state);
   nlohmann::json j;
   writeDumpState(sim, j);
   const ControllerState& s = sim.controller().state();
@@ -113,23 +117,34 @@ TEST(Simulation, LatitudeLongitude) {
 }
 
 // A script exercising every control; returns the final dump plus the raw density bytes.
-void runScript(std::uint64_t seed, nlohmann::json& dump, std::vector<float>& field, std::vector<float>& trace) {
+void runScript(std::uint64_t seed, nlohmann::json& dump, std::vector<float>& field,
+               std::vector<float>& trace) {
   SimOptions o;
   o.seed = seed;
   o.scriptDriven = true;
   Simulation sim(o);
   for (int i = 0; i < 900; ++i) {
     Frame f;
-    if (i % 300 < 220) f.hold(GLFW_KEY_W);
-    if (i % 150 < 40) f.hold(GLFW_KEY_LEFT_SHIFT);
-    if (i % 250 > 200) f.hold(GLFW_KEY_A);
-    if (i % 120 == 7) f.press(GLFW_KEY_SPACE);
-    if (i % 60 < 10) f.mouse({13.0f, (i % 120 < 60) ? 4.0f : -4.0f});
-    if (i % 200 == 50) f.wheel(1.0f);
-    if (i == 100) f.press(GLFW_KEY_RIGHT_BRACKET);
-    if (i == 333) f.press(GLFW_KEY_E);
-    if (i == 500) f.press(GLFW_KEY_R);
-    if (i % 180 > 150) f.button(i % 360 > 180 ? MouseButton::Left : MouseButton::Right);
+    if (i % 300 < 220)
+      f.hold(GLFW_KEY_W);
+    if (i % 150 < 40)
+      f.hold(GLFW_KEY_LEFT_SHIFT);
+    if (i % 250 > 200)
+      f.hold(GLFW_KEY_A);
+    if (i % 120 == 7)
+      f.press(GLFW_KEY_SPACE);
+    if (i % 60 < 10)
+      f.mouse({13.0f, (i % 120 < 60) ? 4.0f : -4.0f});
+    if (i % 200 == 50)
+      f.wheel(1.0f);
+    if (i == 100)
+      f.press(GLFW_KEY_RIGHT_BRACKET);
+    if (i == 333)
+      f.press(GLFW_KEY_E);
+    if (i == 500)
+      f.press(GLFW_KEY_R);
+    if (i % 180 > 150)
+      f.button(i % 360 > 180 ? MouseButton::Left : MouseButton::Right);
     sim.step(f.state);
     const ControllerState& s = sim.controller().state();
     for (float v : {s.position.x, s.position.y, s.position.z, s.heading.x, s.heading.y, s.heading.z,

@@ -14,11 +14,14 @@ namespace {
 
 using namespace testutil;
 
-double angleD(glm::dvec3 a, glm::dvec3 b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
+double angleD(glm::dvec3 a, glm::dvec3 b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
 
 TEST(Sun, TiltIsConstantEverywhereIncludingWorldXPoles) {
   std::vector<glm::vec3> ups;
-  for (int i = 0; i < 2000; ++i) ups.push_back(fibonacciDirection(i, 2000));
+  for (int i = 0; i < 2000; ++i)
+    ups.push_back(fibonacciDirection(i, 2000));
   for (float s : {1.0f, -1.0f})
     for (float e : {0.0f, 1e-5f, 1e-4f, 1e-3f, 2e-3f, 1e-2f}) {
       ups.push_back(glm::normalize(glm::vec3(s, e, 0.0f)));
@@ -27,7 +30,8 @@ TEST(Sun, TiltIsConstantEverywhereIncludingWorldXPoles) {
     }
   for (glm::vec3 up : ups) {
     glm::vec3 t = towardSun(up);
-    ASSERT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z)) << up.x << " " << up.y << " " << up.z;
+    ASSERT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z))
+        << up.x << " " << up.y << " " << up.z;
     EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
     EXPECT_NEAR(angleD(t, up), 0.45, 0.01) << up.x << " " << up.y << " " << up.z;
     EXPECT_EQ(sunLightDirection(up), -t);
@@ -77,10 +81,14 @@ TEST(IblBakeGate, ScriptedWalkBakeCountMatchesIndependentRecount) {
   std::vector<bool> baked;
   for (int i = 0; i < 1500; ++i) {
     Frame f;
-    if (i % 400 < 300) f.hold(GLFW_KEY_W);
-    if (i % 200 < 50) f.hold(GLFW_KEY_LEFT_SHIFT);
-    if (i % 500 > 420) f.hold(GLFW_KEY_D);
-    if (i % 90 < 20) f.mouse({25.0f, 0.0f});
+    if (i % 400 < 300)
+      f.hold(GLFW_KEY_W);
+    if (i % 200 < 50)
+      f.hold(GLFW_KEY_LEFT_SHIFT);
+    if (i % 500 > 420)
+      f.hold(GLFW_KEY_D);
+    if (i % 90 < 20)
+      f.mouse({25.0f, 0.0f});
     sim.step(f.state);
     ups.push_back(sim.controller().state().up);
     baked.push_back(sim.bakeThisFrame());
@@ -92,18 +100,20 @@ TEST(IblBakeGate, ScriptedWalkBakeCountMatchesIndependentRecount) {
   for (size_t i = 0; i < ups.size(); ++i) {
     glm::dvec3 up = glm::normalize(glm::dvec3(ups[i]));
     glm::dvec3 tx = glm::dvec3(1, 0, 0) - up.x * up;
-    if (glm::length(tx) < 1e-3) tx = glm::dvec3(0, 0, 1) - up.z * up;
+    if (glm::length(tx) < 1e-3)
+      tx = glm::dvec3(0, 0, 1) - up.z * up;
     glm::dvec3 ts = glm::normalize(up * std::cos(0.45) + glm::normalize(tx) * std::sin(0.45));
     bool bake = count == 0 || angleD(ts, last) > 0.02;
     if (bake) {
       last = ts;
       ++count;
     }
-    if (bake != baked[i]) ++mismatches;
+    if (bake != baked[i])
+      ++mismatches;
   }
   EXPECT_EQ(sim.bakeGate().bakeCount(), count);
   EXPECT_EQ(mismatches, 0);
-  EXPECT_GT(count, 20);                        // the walk really moved the sun
+  EXPECT_GT(count, 20);                               // the walk really moved the sun
   EXPECT_LT(count, static_cast<int>(ups.size()) / 4); // and the gate kept bakes off most frames
 }
 

@@ -20,7 +20,8 @@ TEST(Brush, CarveDeepensAndAddRaisesTheAimPoint) {
     ASSERT_TRUE(h0.valid);
     EXPECT_NEAR(h0.distance, 10.0f, 0.05f);
     EXPECT_FALSE(h0.edited);
-    for (int i = 0; i < 60; ++i) brush.update(d, origin, dir, false, true, kFixedDt);
+    for (int i = 0; i < 60; ++i)
+      brush.update(d, origin, dir, false, true, kFixedDt);
     BrushHit h1 = brush.update(d, origin, dir, false, false, kFixedDt);
     EXPECT_GT(h1.distance, h0.distance + 1.0f); // one second of carving digs a visible hole
     EXPECT_EQ(h1.mode, BrushMode::Carve);
@@ -30,7 +31,8 @@ TEST(Brush, CarveDeepensAndAddRaisesTheAimPoint) {
     PlanetDensity d = sphereDensity();
     Brush brush;
     float d0 = brush.update(d, origin, dir, false, false, kFixedDt).distance;
-    for (int i = 0; i < 60; ++i) brush.update(d, origin, dir, true, false, kFixedDt);
+    for (int i = 0; i < 60; ++i)
+      brush.update(d, origin, dir, true, false, kFixedDt);
     BrushHit h1 = brush.update(d, origin, dir, false, false, kFixedDt);
     EXPECT_LT(h1.distance, d0 - 1.0f); // one second of adding raises a visible bump
     EXPECT_EQ(h1.mode, BrushMode::Add);

@@ -1,12 +1,12 @@
 // RAII owners: creation, labels, moves, and that every name is released (live counter returns).
 #include "common/gl_test_context.h"
 #include "common/test_paths.h"
-#include "gl/program.h"
-#include "gl/shader_loader.h"
 #include "gl/buffer.h"
 #include "gl/debug_output.h"
 #include "gl/object_label.h"
 #include "gl/objects.h"
+#include "gl/program.h"
+#include "gl/shader_loader.h"
 #include "gl/texture.h"
 
 #include <gtest/gtest.h>
@@ -69,7 +69,7 @@ TEST(GlObjects, CountersArePerKind) {
     EXPECT_EQ(delta(K::VertexArray), 1);
     EXPECT_EQ(delta(K::Fence), 1);
     EXPECT_EQ(delta(K::Program), 1);
-    EXPECT_EQ(delta(K::Shader), 0); // deleted after the link
+    EXPECT_EQ(delta(K::Shader), 0);   // deleted after the link
     gl::Texture moved = std::move(t); // a move transfers, it does not count
     EXPECT_EQ(delta(K::Texture), 1);
   }

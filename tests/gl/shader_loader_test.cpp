@@ -13,10 +13,13 @@ using namespace terranaut;
 namespace tt = terranaut::testing;
 
 namespace {
-gl::ShaderLoader testLoader() { return gl::ShaderLoader(tt::sourceDir() / "tests/data/shaders"); }
+gl::ShaderLoader testLoader() {
+  return gl::ShaderLoader(tt::sourceDir() / "tests/data/shaders");
+}
 int count(const std::string& s, const std::string& needle) {
   int n = 0;
-  for (size_t p = s.find(needle); p != std::string::npos; p = s.find(needle, p + 1)) ++n;
+  for (size_t p = s.find(needle); p != std::string::npos; p = s.find(needle, p + 1))
+    ++n;
   return n;
 }
 } // namespace
@@ -60,8 +63,10 @@ TEST(ShaderLoader, DefinesInjectedAfterVersion) {
 
 TEST(ShaderLoader, RemapsMesaAndNvidiaLogs) {
   std::vector<std::string> files{"main.glsl", "lib/x.glsl"};
-  EXPECT_EQ(gl::remapShaderLog("1:7(12): error: `foo' undeclared", files), "lib/x.glsl:7:12: error: `foo' undeclared\n");
-  EXPECT_EQ(gl::remapShaderLog("0(3) : error C1008: undefined variable", files), "main.glsl:3: error C1008: undefined variable\n");
+  EXPECT_EQ(gl::remapShaderLog("1:7(12): error: `foo' undeclared", files),
+            "lib/x.glsl:7:12: error: `foo' undeclared\n");
+  EXPECT_EQ(gl::remapShaderLog("0(3) : error C1008: undefined variable", files),
+            "main.glsl:3: error C1008: undefined variable\n");
 }
 
 TEST(ShaderProgram, CompileErrorReportsOriginalFileAndLine) {

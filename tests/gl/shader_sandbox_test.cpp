@@ -15,9 +15,11 @@ namespace tt = terranaut::testing;
 namespace fs = std::filesystem;
 
 namespace {
-// <out>/shader_sandbox/{root/..., outside.glsl}: a fresh tree per test.
+// <out>/shader_sandbox/<test>/{root/..., outside.glsl}: a fresh tree per test, one folder per test
+// because ctest runs the tests of this file as parallel processes.
 struct Tree {
-  fs::path base = tt::outputDir() / "shader_sandbox";
+  fs::path base =
+      tt::outputDir() / "shader_sandbox" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::path root = base / "root";
   Tree() {
     fs::remove_all(base);

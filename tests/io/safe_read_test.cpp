@@ -88,7 +88,11 @@ TEST(OutputBatch, AllOrNothing) {
     ASSERT_TRUE(writeFileAtomic(d / "b.txt", "B", &error)) << error;
     EXPECT_FALSE(fs::exists(d / "a.txt"));
     EXPECT_FALSE(writeFileAtomic(d / "missing" / "c.txt", "C", &error));
-    EXPECT_EQ(error.rfind("cannot write " + (d / "missing" / "c.txt").string() + ": cannot create a temporary file: No such file or directory", 0), 0u) << error;
+    EXPECT_EQ(error.rfind("cannot write " + (d / "missing" / "c.txt").string() +
+                              ": cannot create a temporary file: No such file or directory",
+                          0),
+              0u)
+        << error;
   }
   EXPECT_TRUE(fs::is_empty(d)) << "outputs or temporaries left behind";
   {
@@ -106,5 +110,7 @@ TEST(OutputBatch, WriteErrorsAreReportedWithErrno) {
   // A name that cannot be created gives the path, the step and the errno text.
   std::string error;
   EXPECT_FALSE(writeFileAtomic("/proc/no_such_dir/x", "x", &error));
-  EXPECT_NE(error.find("cannot write /proc/no_such_dir/x: cannot create a temporary file: "), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot write /proc/no_such_dir/x: cannot create a temporary file: "),
+            std::string::npos)
+      << error;
 }

@@ -17,8 +17,12 @@ namespace {
 namespace rg = render_graph;
 constexpr int kN = 256;
 
-float& at(std::vector<float>& img, int x, int y, int c = 0) { return img[(static_cast<std::size_t>(y) * kN + x) * 4 + c]; }
-float at(const std::vector<float>& img, int x, int y) { return img[(static_cast<std::size_t>(y) * kN + x) * 4]; }
+float& at(std::vector<float>& img, int x, int y, int c = 0) {
+  return img[(static_cast<std::size_t>(y) * kN + x) * 4 + c];
+}
+float at(const std::vector<float>& img, int x, int y) {
+  return img[(static_cast<std::size_t>(y) * kN + x) * 4];
+}
 
 // Runs Bloom over an RGBA float image (kN x kN), returns the new HDR.
 std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings settings) {
@@ -48,7 +52,8 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
 
 double meanRgb(const std::vector<float>& img) {
   double s = 0.0;
-  for (std::size_t i = 0; i < img.size(); i += 4) s += img[i] + img[i + 1] + img[i + 2];
+  for (std::size_t i = 0; i < img.size(); i += 4)
+    s += img[i] + img[i + 1] + img[i + 2];
   return s / (img.size() / 4 * 3);
 }
 
@@ -58,7 +63,8 @@ std::vector<float> brightBlock() {
   std::vector<float> img(kN * kN * 4, 0.0f);
   for (int y = kN / 2 - 1; y <= kN / 2; ++y)
     for (int x = kN / 2 - 1; x <= kN / 2; ++x)
-      for (int c = 0; c < 3; ++c) at(img, x, y, c) = 500.0f;
+      for (int c = 0; c < 3; ++c)
+        at(img, x, y, c) = 500.0f;
   return img;
 }
 
@@ -94,7 +100,8 @@ TEST(Bloom, ChainConservesEnergy) {
   std::uniform_real_distribution<float> u(0.0f, 2.0f);
   std::vector<float> img(kN * kN * 4, 1.0f);
   for (std::size_t i = 0; i < img.size(); ++i)
-    if (i % 4 != 3) img[i] = u(rng);
+    if (i % 4 != 3)
+      img[i] = u(rng);
   passes::BloomSettings s;
   s.intensity = 1.0f;
   s.karis = false;

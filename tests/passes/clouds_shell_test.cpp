@@ -70,10 +70,12 @@ TEST(CloudShell, WindFrameIsARotationThatMovesTheFieldAtTheRequestedSpeed) {
   const glm::mat3 m1 = cloudNoiseFrame(t, speed, radius);
   const glm::mat3 i = glm::transpose(m1) * m1;
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) EXPECT_NEAR(i[c][r], c == r ? 1.0f : 0.0f, 1e-5f);
+    for (int r = 0; r < 3; ++r)
+      EXPECT_NEAR(i[c][r], c == r ? 1.0f : 0.0f, 1e-5f);
   // No lattice axis of the noise lines up with a world axis.
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) EXPECT_LT(std::abs(m0[c][r]), 0.99f);
+    for (int r = 0; r < 3; ++r)
+      EXPECT_LT(std::abs(m0[c][r]), 0.99f);
   // The feature sampled at p at time 0 is found at p' at time t, where p' = W p: an equator point
   // of the wind axis moves speed * t along the sphere.
   const glm::vec3 axis = glm::normalize(kCloudWindAxis);
@@ -117,11 +119,13 @@ TEST(CloudShell, GpuTwinMatchesCpu) {
   for (size_t i = 0; i < cpu.size(); ++i) {
     const bool gpuEmpty = !(gpu[i].y > gpu[i].x);
     ASSERT_EQ(gpuEmpty, cpu[i].empty()) << "probe " << i;
-    if (cpu[i].empty()) continue;
+    if (cpu[i].empty())
+      continue;
     ++hits;
     EXPECT_NEAR(gpu[i].x, cpu[i].t0, 1e-3f * (1.0f + cpu[i].t0)) << "probe " << i;
     EXPECT_NEAR(gpu[i].y, cpu[i].t1, 1e-3f * (1.0f + cpu[i].t1)) << "probe " << i;
-    EXPECT_EQ(static_cast<int>(gpu[i].z), cloudStepCount(cpu[i].length(), kOut - kIn, 16, 64)) << "probe " << i;
+    EXPECT_EQ(static_cast<int>(gpu[i].z), cloudStepCount(cpu[i].length(), kOut - kIn, 16, 64))
+        << "probe " << i;
   }
   EXPECT_GT(hits, 100);
   EXPECT_NO_GL_ERRORS();

@@ -38,11 +38,13 @@ TEST(ExposureReference, ConvergenceFrameCountMatchesIteration) {
     const float target = 1.1f;
     const int n = framesToConverge(start, target, 0.02f, dt, tau);
     float e = start;
-    for (int i = 0; i < n; ++i) e = adaptExposure(e, target, dt, tau);
+    for (int i = 0; i < n; ++i)
+      e = adaptExposure(e, target, dt, tau);
     EXPECT_LE(std::abs(e - target), 0.02f + 1e-5f);
     if (n > 0) {
       float before = start;
-      for (int i = 0; i < n - 1; ++i) before = adaptExposure(before, target, dt, tau);
+      for (int i = 0; i < n - 1; ++i)
+        before = adaptExposure(before, target, dt, tau);
       EXPECT_GT(std::abs(before - target), 0.02f - 1e-5f);
     }
   }
@@ -60,11 +62,13 @@ void expectGpuHistogramEqualsCpu(HistogramImage kind) {
   std::vector<std::uint16_t> half(kW * kH * 4);
   std::vector<float> values(kW * kH * 4);
   std::vector<float> blockLum((kW / 8 + 1) * (kH / 8 + 1));
-  for (float& l : blockLum) l = std::exp2(logLum(rng));
+  for (float& l : blockLum)
+    l = std::exp2(logLum(rng));
   for (int i = 0; i < kW * kH; ++i) {
     const int x = i % kW, y = i / kW;
     float l = (i % 37 == 0) ? 0.0f : std::exp2(logLum(rng));
-    if (kind == HistogramImage::FlatBlocks) l = blockLum[(y / 8) * (kW / 8 + 1) + x / 8];
+    if (kind == HistogramImage::FlatBlocks)
+      l = blockLum[(y / 8) * (kW / 8 + 1) + x / 8];
     for (int c = 0; c < 3; ++c) {
       half[i * 4 + c] = glm::packHalf1x16(kind == HistogramImage::FlatBlocks ? l : l * tint(rng));
       values[i * 4 + c] = glm::unpackHalf1x16(half[i * 4 + c]); // what the GPU will see
@@ -152,7 +156,8 @@ TEST(AutoExposureGpu, ConvergesWithinTauPredictedFrames) {
   s.inputs.autoExposure = true;
   s.inputs.dt = 1.0f / 30.0f;
   const float tau = s.renderer.options().metering.tau;
-  for (int i = 0; i < 160; ++i) s.render(); // settle on scene A
+  for (int i = 0; i < 160; ++i)
+    s.render(); // settle on scene A
   const ExposureState a = s.renderer.readExposure();
   EXPECT_NEAR(a.exposure, a.target, 0.02f);
 

@@ -19,8 +19,10 @@ constexpr int kW = 160, kH = 96;
 
 glm::vec2 octEncode(glm::vec3 n) { // mirror of glsl/lib/octahedral.glsl
   n /= std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
-  if (n.z >= 0.0f) return {n.x, n.y};
-  return {(1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f), (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f)};
+  if (n.z >= 0.0f)
+    return {n.x, n.y};
+  return {(1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f),
+          (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f)};
 }
 
 struct Hit {
@@ -34,12 +36,14 @@ std::optional<Hit> trace(glm::vec3 o, glm::vec3 d, std::optional<float> wallZ, f
   if (d.y < 0.0f) {
     const float t = -o.y / d.y;
     const glm::vec3 p = o + d * t;
-    if (!wallZ || p.z > *wallZ) best = Hit{p, {0, 1, 0}, 0}, bestT = t;
+    if (!wallZ || p.z > *wallZ)
+      best = Hit{p, {0, 1, 0}, 0}, bestT = t;
   }
   if (wallZ && d.z < 0.0f) {
     const float t = (*wallZ - o.z) / d.z;
     const glm::vec3 p = o + d * t;
-    if (t < bestT && p.y >= 0.0f && p.y <= wallTop) best = Hit{p, {0, 0, 1}, 1};
+    if (t < bestT && p.y >= 0.0f && p.y <= wallTop)
+      best = Hit{p, {0, 0, 1}, 1};
   }
   return best;
 }
@@ -52,8 +56,8 @@ struct AoResult {
 // Renders the analytic scene's depth + normal, runs Gtao through a graph, reads the AO back.
 AoResult runGtao(glm::vec3 cam, glm::vec3 target, std::optional<float> wallZ, float wallTop,
                  passes::GtaoSettings settings = {}) {
-  const passes::ViewUniforms v = makeView(cam, glm::normalize(target - cam), {0, 1, 0}, {0, 1, 0}, kW, kH, 20.0f,
-                                          glm::radians(60.0f));
+  const passes::ViewUniforms v =
+      makeView(cam, glm::normalize(target - cam), {0, 1, 0}, {0, 1, 0}, kW, kH, 20.0f, glm::radians(60.0f));
   AoResult r;
   std::vector<float> depth(kW * kH, 0.0f);
   std::vector<glm::vec2> normal(kW * kH, glm::vec2(0.0f));
@@ -64,7 +68,8 @@ AoResult runGtao(glm::vec3 cam, glm::vec3 target, std::optional<float> wallZ, fl
       const glm::vec4 n = inv * glm::vec4(ndc, 1.0f, 1.0f);
       const std::optional<Hit> h = trace(cam, glm::normalize(glm::vec3(n) / n.w - cam), wallZ, wallTop);
       r.hits.push_back(h);
-      if (!h) continue;
+      if (!h)
+        continue;
       const glm::vec4 c = v.viewProj * glm::vec4(h->pos, 1.0f);
       depth[y * kW + x] = c.z / c.w;
       normal[y * kW + x] = octEncode(h->normal);
@@ -132,9 +137,11 @@ TEST(Gtao, CreaseIsOccludedNearTheCornerOnly) {
     }
     const glm::vec3 p = r.hits[i]->pos;
     const float toCrease = r.hits[i]->surface == 0 ? p.z - kWallZ : p.y; // distance to the corner line
-    if (toCrease < 0.25f) nearSum += r.ao[i], ++nearN;
+    if (toCrease < 0.25f)
+      nearSum += r.ao[i], ++nearN;
     // Beyond the radius of the crease and of the wall's top edge (the floor sees no wall there).
-    else if (toCrease > 2.0f && r.hits[i]->surface == 0) farSum += r.ao[i], ++farN;
+    else if (toCrease > 2.0f && r.hits[i]->surface == 0)
+      farSum += r.ao[i], ++farN;
   }
   ASSERT_GT(nearN, 50);
   ASSERT_GT(farN, 50);
@@ -155,7 +162,8 @@ TEST(Gtao, LargerRadiusDarkensTheCreaseMore) {
     double sum = 0.0;
     int n = 0;
     for (int i = 0; i < kW * kH; ++i)
-      if (r.hits[i] && r.hits[i]->surface == 0 && r.hits[i]->pos.z - kWallZ < 0.6f) sum += r.ao[i], ++n;
+      if (r.hits[i] && r.hits[i]->surface == 0 && r.hits[i]->pos.z - kWallZ < 0.6f)
+        sum += r.ao[i], ++n;
     return sum / std::max(n, 1);
   };
   EXPECT_LT(meanNear(1.5f), meanNear(0.3f) - 0.05);

@@ -17,9 +17,10 @@ inline constexpr glm::ivec2 kSceneSize{256, 144};
 struct LightingScene {
   explicit LightingScene(glm::ivec2 size = kSceneSize, passes::RendererOptions options = makeOptions())
       : renderer(shaderLoader(), size, options),
-        spheres(shaderLoader(), {{glm::vec3(0.0f), 20.0f, glm::vec3(0.45f, 0.55f, 0.35f), 0.85f, 0.0f, {64, 128}},
-                                 {glm::vec3(0.0f, 21.7f, 0.0f), 1.8f, glm::vec3(0.8f, 0.35f, 0.25f), 0.35f, 0.0f, {24, 48}},
-                                 {glm::vec3(3.2f, 20.8f, 1.5f), 1.0f, glm::vec3(0.9f, 0.9f, 0.92f), 0.2f, 1.0f, {16, 32}}}) {
+        spheres(shaderLoader(),
+                {{glm::vec3(0.0f), 20.0f, glm::vec3(0.45f, 0.55f, 0.35f), 0.85f, 0.0f, {64, 128}},
+                 {glm::vec3(0.0f, 21.7f, 0.0f), 1.8f, glm::vec3(0.8f, 0.35f, 0.25f), 0.35f, 0.0f, {24, 48}},
+                 {glm::vec3(3.2f, 20.8f, 1.5f), 1.0f, glm::vec3(0.9f, 0.9f, 0.92f), 0.2f, 1.0f, {16, 32}}}) {
     renderer.addGeometry(&spheres);
     inputs.camera.position = glm::vec3(1.5f, 25.0f, 9.0f);
     inputs.camera.forward = glm::normalize(glm::vec3(0.0f, 21.0f, 0.0f) - inputs.camera.position);

@@ -44,7 +44,9 @@ struct ViewCase {
   DebugView view;
   const char* name;
 };
-void PrintTo(const ViewCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const ViewCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class DebugViewGolden : public ::testing::TestWithParam<ViewCase> {};
 
@@ -61,14 +63,14 @@ TEST_P(DebugViewGolden, MatchesGolden) {
   EXPECT_NO_GL_ERRORS();
 }
 
-INSTANTIATE_TEST_SUITE_P(Views, DebugViewGolden,
-                         ::testing::Values(ViewCase{DebugView::Final, "final"}, ViewCase{DebugView::Albedo, "albedo"},
-                                           ViewCase{DebugView::Normal, "normal"}, ViewCase{DebugView::Depth, "depth"},
-                                           ViewCase{DebugView::Shadow, "shadow"},
-                                           ViewCase{DebugView::Cascades, "cascades"}, ViewCase{DebugView::Sky, "sky"},
-                                           ViewCase{DebugView::Lit, "lit"}, ViewCase{DebugView::Ao, "ao"},
-                                           ViewCase{DebugView::Motion, "motion"}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Views, DebugViewGolden,
+    ::testing::Values(ViewCase{DebugView::Final, "final"}, ViewCase{DebugView::Albedo, "albedo"},
+                      ViewCase{DebugView::Normal, "normal"}, ViewCase{DebugView::Depth, "depth"},
+                      ViewCase{DebugView::Shadow, "shadow"}, ViewCase{DebugView::Cascades, "cascades"},
+                      ViewCase{DebugView::Sky, "sky"}, ViewCase{DebugView::Lit, "lit"},
+                      ViewCase{DebugView::Ao, "ao"}, ViewCase{DebugView::Motion, "motion"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // Counts geometry pixels the cascades view paints magenta (no cascade) and those it paints at all.
 std::pair<int, int> uncoveredGeometry(LightingScene& s) {
@@ -76,10 +78,12 @@ std::pair<int, int> uncoveredGeometry(LightingScene& s) {
   const app::Image c = s.render(DebugView::Cascades);
   int uncovered = 0, geometry = 0;
   for (std::size_t i = 0; i < mask.size(); ++i) {
-    if (!mask[i]) continue;
+    if (!mask[i])
+      continue;
     ++geometry;
     const std::uint8_t* p = &c.rgba[i * 4];
-    if (p[0] == 255 && p[1] == 0 && p[2] == 255) ++uncovered;
+    if (p[0] == 255 && p[1] == 0 && p[2] == 255)
+      ++uncovered;
   }
   return {uncovered, geometry};
 }
@@ -121,8 +125,10 @@ TEST(Renderer, HorizonFadeRegression) {
     double sum = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < mask.size(); ++i) {
-      if (!mask[i]) continue;
-      for (int c = 0; c < 3; ++c) maxChannel = std::max<int>(maxChannel, img.rgba[i * 4 + c]);
+      if (!mask[i])
+        continue;
+      for (int c = 0; c < 3; ++c)
+        maxChannel = std::max<int>(maxChannel, img.rgba[i * 4 + c]);
       sum += img.rgba[i * 4] + img.rgba[i * 4 + 1] + img.rgba[i * 4 + 2];
       ++n;
     }
@@ -148,7 +154,8 @@ TEST(Renderer, BrushGizmoTintsAndIsDepthTested) {
     dr = dg = 0;
     for (std::size_t i = 0; i < img.pixelCount(); ++i) {
       const int r = img.rgba[i * 4] - base.rgba[i * 4], g = img.rgba[i * 4 + 1] - base.rgba[i * 4 + 1];
-      if (std::abs(r) > 2 || std::abs(g) > 2) ++changed;
+      if (std::abs(r) > 2 || std::abs(g) > 2)
+        ++changed;
       dr += r;
       dg += g;
     }

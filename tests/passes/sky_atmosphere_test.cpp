@@ -92,7 +92,8 @@ TEST(SkyAtmosphere, MultiScatteringLutIsFiniteAndBrighterWithHigherSun) {
   atm.updateLutsIfDirty();
   const int n = Atmosphere::kMultiScatSize;
   auto px = testing::readRgba32f(atm.multiScatLut(), n, n);
-  for (float f : px) ASSERT_TRUE(std::isfinite(f) && f >= 0.0f);
+  for (float f : px)
+    ASSERT_TRUE(std::isfinite(f) && f >= 0.0f);
   // Ground row (y = 0): sun at the zenith (x = n-1) gives more multiple scattering than at the nadir.
   EXPECT_GT(px[(n - 1) * 4 + 2], 10.0f * px[0 * 4 + 2] + 1e-6f);
   EXPECT_GT(px[(n - 1) * 4 + 2], 0.0f);
@@ -131,11 +132,14 @@ TEST(SkyAtmosphere, GoldenPlanetModeViews) {
   for (const SkyView& sv : views) {
     glm::vec3 sun = towardSun;
     glm::vec3 fwd = toWorld(f, sv.localForward);
-    if (std::string(sv.name) == "sky_low_sun") sun = toWorld(f, glm::normalize(glm::vec3(1.0f, 0.04f, 0.0f)));
+    if (std::string(sv.name) == "sky_low_sun")
+      sun = toWorld(f, glm::normalize(glm::vec3(1.0f, 0.04f, 0.0f)));
     const glm::vec3 up = std::abs(glm::dot(fwd, f.up)) > 0.99f ? f.north : f.up;
     auto px = renderSky(atm, testing::makeView(camPos, fwd, up, sun, kW, kH, kRadius), kW, kH);
-    for (float v : px) ASSERT_TRUE(std::isfinite(v)) << sv.name;
-    EXPECT_TRUE(testing::matchesGolden(sv.name, testing::tonemapToImage(px, kW, kH, 1.5f), {}, testing::rendererTag()));
+    for (float v : px)
+      ASSERT_TRUE(std::isfinite(v)) << sv.name;
+    EXPECT_TRUE(testing::matchesGolden(sv.name, testing::tonemapToImage(px, kW, kH, 1.5f), {},
+                                       testing::rendererTag()));
   }
   EXPECT_NO_GL_ERRORS();
 }
@@ -151,21 +155,24 @@ TEST(SkyAtmosphere, PlanetModeSameLocalViewGivesSameSky) {
   const glm::vec3 fwdLocal = glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f));
   std::vector<std::vector<float>> images;
   // North pole, a southern-hemisphere point (world-Y horizon fade territory) and the equator.
-  for (glm::vec3 dir : {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(0.4f, -0.8f, 0.3f)), glm::vec3(0, 0, -1)}) {
+  for (glm::vec3 dir :
+       {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(0.4f, -0.8f, 0.3f)), glm::vec3(0, 0, -1)}) {
     const glm::vec3 pos = dir * (kRadius + 1.5f);
     const auto f = localFrame(pos);
-    images.push_back(renderSky(atm, testing::makeView(pos, toWorld(f, fwdLocal), f.up, toWorld(f, sunLocal), kW,
-                                                      kH, kRadius)));
+    images.push_back(renderSky(
+        atm, testing::makeView(pos, toWorld(f, fwdLocal), f.up, toWorld(f, sunLocal), kW, kH, kRadius)));
   }
   double maxRel = 0.0, mean = 0.0;
   for (size_t i = 0; i < images[0].size(); ++i) {
-    if (i % 4 == 3) continue;
+    if (i % 4 == 3)
+      continue;
     mean += images[0][i];
     for (size_t k = 1; k < images.size(); ++k)
-      maxRel = std::max(maxRel, std::abs(double(images[k][i]) - images[0][i]) / (std::abs(images[0][i]) + 1e-2));
+      maxRel =
+          std::max(maxRel, std::abs(double(images[k][i]) - images[0][i]) / (std::abs(images[0][i]) + 1e-2));
   }
-  EXPECT_GT(mean, 0.0);          // the sky is not black
-  EXPECT_LT(maxRel, 0.02);       // and it is the same sky at every spot
+  EXPECT_GT(mean, 0.0);    // the sky is not black
+  EXPECT_LT(maxRel, 0.02); // and it is the same sky at every spot
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -186,8 +193,10 @@ TEST(SkyAtmosphere, AerialPerspectiveAddsInScatterAndAttenuatesWithDistance) {
   };
   std::vector<float> depth(33 * 17), black(33 * 17 * 4, 0.0f);
   for (int y = 0; y < 17; ++y)
-    for (int x = 0; x < 33; ++x) depth[y * 33 + x] = depthAt(x < 16 ? 2.0f : 8.0f);
-  for (size_t i = 3; i < black.size(); i += 4) black[i] = 1.0f;
+    for (int x = 0; x < 33; ++x)
+      depth[y * 33 + x] = depthAt(x < 16 ? 2.0f : 8.0f);
+  for (size_t i = 3; i < black.size(); i += 4)
+    black[i] = 1.0f;
   gl::Texture hdr({GL_TEXTURE_2D, GL_RGBA16F, 33, 17}, "test.hdr");
   gl::Texture dtex({GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 33, 17}, "test.depth");
   hdr.upload(0, GL_RGBA, GL_FLOAT, black.data());
@@ -198,7 +207,7 @@ TEST(SkyAtmosphere, AerialPerspectiveAddsInScatterAndAttenuatesWithDistance) {
   auto px = testing::readRgba32f(hdr.id(), 33, 17);
   const float* nearPx = &px[(8 * 33 + 4) * 4];
   const float* farPx = &px[(8 * 33 + 28) * 4];
-  EXPECT_GT(nearPx[2], 0.0f);             // some in-scatter even close by
+  EXPECT_GT(nearPx[2], 0.0f);            // some in-scatter even close by
   EXPECT_GT(farPx[2], 2.0f * nearPx[2]); // 4x the path: well over twice the in-scatter
   EXPECT_GT(farPx[2], farPx[0]);         // and it is blue
   EXPECT_NO_GL_ERRORS();

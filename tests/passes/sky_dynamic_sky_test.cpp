@@ -34,7 +34,8 @@ glm::vec2 cpuBrdf(float nDotV, float roughness, unsigned n) {
     const float ct = std::sqrt((1.0f - x2) / (1.0f + (a * a - 1.0f) * x2)), st = std::sqrt(1.0f - ct * ct);
     const glm::vec3 h(st * std::cos(phi), st * std::sin(phi), ct);
     const glm::vec3 l = 2.0f * glm::dot(v, h) * h - v;
-    if (l.z <= 0.0f) continue;
+    if (l.z <= 0.0f)
+      continue;
     const float vDotH = std::max(glm::dot(v, h), 0.0f);
     const float gVis = g1(nDotV) * g1(l.z) * vDotH / (h.z * nDotV);
     const float fc = std::pow(1.0f - vDotH, 5.0f);
@@ -49,7 +50,8 @@ glm::vec3 equirectDir(float u, float v) {
 }
 glm::vec3 cubeDir(int face, int x, int y, int size) {
   const float sc = (x + 0.5f) / size * 2.0f - 1.0f, tc = (y + 0.5f) / size * 2.0f - 1.0f;
-  const glm::vec3 d[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+  const glm::vec3 d[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                          {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
   return glm::normalize(d[face]);
 }
 
@@ -75,7 +77,8 @@ gl::Texture makePanorama(const DynamicSky& sky, const std::function<glm::vec3(gl
 // All six faces of a cube level, face-major (glGetTextureImage on a cube returns them in order).
 std::vector<float> readCube(GLuint tex, int level, int size) {
   std::vector<float> px(static_cast<size_t>(size) * size * 6 * 4);
-  glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+  glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
+                    px.data());
   return px;
 }
 
@@ -89,7 +92,8 @@ TEST(SkyDynamicSky, BrdfLutMatchesCpuReference) {
   Fixture f;
   const int n = f.sky.quality().brdfSize;
   std::vector<float> px(static_cast<size_t>(n) * n * 2);
-  glGetTextureImage(f.sky.brdfLut(), 0, GL_RG, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+  glGetTextureImage(f.sky.brdfLut(), 0, GL_RG, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
+                    px.data());
   for (auto [x, y] : {std::pair{3, 3}, {64, 10}, {20, 64}, {100, 100}, {127, 127}, {5, 120}}) {
     const float nDotV = std::max((x + 0.5f) / n, 1e-3f), rough = (y + 0.5f) / n;
     const glm::vec2 ref = cpuBrdf(nDotV, rough, 8192);
@@ -109,13 +113,15 @@ TEST(SkyDynamicSky, IrradianceOfConstantPanoramaIsTheConstant) {
   const int s = f.sky.quality().irradianceSize;
   auto irr = readCube(f.sky.irradiance(), 0, s);
   for (size_t i = 0; i < irr.size(); i += 4)
-    for (int k = 0; k < 3; ++k) ASSERT_NEAR(irr[i + k], c[k], 0.01f * c[k]) << "texel " << i / 4;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_NEAR(irr[i + k], c[k], 0.01f * c[k]) << "texel " << i / 4;
   // Every prefiltered mip of a constant environment is that constant too (normalised weights).
   for (int m = 0; m < f.sky.prefilteredMips(); ++m) {
     const int ms = f.sky.quality().prefilteredSize >> m;
     auto pre = readCube(f.sky.prefiltered(), m, ms);
     for (size_t i = 0; i < pre.size(); i += 4)
-      for (int k = 0; k < 3; ++k) ASSERT_NEAR(pre[i + k], c[k], 0.01f * c[k]) << "mip " << m << " texel " << i / 4;
+      for (int k = 0; k < 3; ++k)
+        ASSERT_NEAR(pre[i + k], c[k], 0.01f * c[k]) << "mip " << m << " texel " << i / 4;
   }
   EXPECT_NO_GL_ERRORS();
 }
@@ -160,7 +166,8 @@ TEST(SkyDynamicSky, BakedSkyIsBlueAboveAndScalesWithExposure) {
   EXPECT_EQ(f.sky.bakeCount(), 1);
   const int w = f.sky.quality().panoramaWidth, h = w / 2;
   auto p1 = testing::readRgba32f(f.sky.panorama(), w, h);
-  for (float v : p1) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
+  for (float v : p1)
+    ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
 
   // Facing the local zenith the irradiance is the blue sky; facing the nadir it is the sunlit ground
   // (albedo 0.25, brighter than a 5 km-equivalent sky, so compare colour, not level). Looked up on the
@@ -174,7 +181,8 @@ TEST(SkyDynamicSky, BakedSkyIsBlueAboveAndScalesWithExposure) {
       for (int y = 0; y < s; ++y)
         for (int x = 0; x < s; ++x) {
           const float c = glm::dot(cubeDir(face, x, y, s), d);
-          if (c > best) best = c, idx = (static_cast<size_t>(face) * s + y) * s + x;
+          if (c > best)
+            best = c, idx = (static_cast<size_t>(face) * s + y) * s + x;
         }
     return glm::vec3(irr[idx * 4], irr[idx * 4 + 1], irr[idx * 4 + 2]);
   };
@@ -188,7 +196,8 @@ TEST(SkyDynamicSky, BakedSkyIsBlueAboveAndScalesWithExposure) {
   f.sky.bake(sun, pos);
   auto p2 = testing::readRgba32f(f.sky.panorama(), w, h);
   for (size_t i = 0; i < p1.size(); i += 97) {
-    if (i % 4 == 3) continue;
+    if (i % 4 == 3)
+      continue;
     ASSERT_NEAR(p2[i], 2.0f * p1[i], 2e-3f + 2e-3f * p2[i]) << i;
   }
   EXPECT_EQ(f.sky.bakeCount(), 2);

@@ -48,7 +48,8 @@ inline passes::ViewUniforms makeView(glm::vec3 pos, glm::vec3 forward, glm::vec3
 
 inline std::vector<float> readRgba32f(GLuint tex, int w, int h, int level = 0) {
   std::vector<float> px(static_cast<size_t>(w) * h * 4);
-  glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+  glGetTextureImage(tex, level, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
+                    px.data());
   return px;
 }
 

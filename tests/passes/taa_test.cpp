@@ -38,7 +38,8 @@ struct TaaScene {
            bytes = cur.size() * sizeof(float)](const Data& d, rg::PassResources& res) {
             float* targets[4] = {dst0, dst1, dst2, dst3};
             for (int i = 0; i < 4; ++i)
-              glGetTextureImage(res.texture(d.t[i]), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), targets[i]);
+              glGetTextureImage(res.texture(d.t[i]), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes),
+                                targets[i]);
           });
     });
   }
@@ -56,11 +57,13 @@ struct TaaScene {
   }
   int pixels() const { return kSceneSize.x * kSceneSize.y; }
   static float absDiff(const std::vector<float>& a, const std::vector<float>& b, int i) {
-    return std::abs(a[i * 4] - b[i * 4]) + std::abs(a[i * 4 + 1] - b[i * 4 + 1]) + std::abs(a[i * 4 + 2] - b[i * 4 + 2]);
+    return std::abs(a[i * 4] - b[i * 4]) + std::abs(a[i * 4 + 1] - b[i * 4 + 1]) +
+           std::abs(a[i * 4 + 2] - b[i * 4 + 2]);
   }
   double meanAbsDiff(const std::vector<float>& a, const std::vector<float>& b) const {
     double s = 0.0;
-    for (int i = 0; i < pixels(); ++i) s += absDiff(a, b, i);
+    for (int i = 0; i < pixels(); ++i)
+      s += absDiff(a, b, i);
     return s / pixels();
   }
   bool redSphere(int i) const { return albedo[i * 4] > 0.7f && albedo[i * 4 + 1] < 0.45f; }
@@ -86,7 +89,8 @@ TEST(Taa, FirstFrameAndResetOutputTheCurrentFrame) {
   t.scene.renderer.resize(kSceneSize / 2); // a resize drops the history too
   t.scene.render();
   double diff = 0.0;
-  for (int i = 0; i < t.pixels() / 4; ++i) diff += TaaScene::absDiff(t.out, t.cur, i);
+  for (int i = 0; i < t.pixels() / 4; ++i)
+    diff += TaaScene::absDiff(t.out, t.cur, i);
   EXPECT_EQ(diff, 0.0);
   EXPECT_NO_GL_ERRORS();
 }
@@ -111,7 +115,8 @@ TEST(Taa, StaticSceneConvergesAndDampsJitterFlicker) {
 TEST(Taa, StaticSceneWithoutJitterConvergesToTheFrame) {
   REQUIRE_GL();
   TaaScene t({}, false);
-  for (int f = 0; f < 8; ++f) t.frame();
+  for (int f = 0; f < 8; ++f)
+    t.frame();
   EXPECT_LT(t.meanAbsDiff(t.out, t.prevOut), 1e-4);
   EXPECT_LT(t.meanAbsDiff(t.out, t.cur), 1e-3);
   EXPECT_NO_GL_ERRORS();
@@ -130,17 +135,21 @@ double ghostRatio(bool clip) {
     t.scene.spheres.spheres()[1].center.x += 0.3f;
     t.frame();
     std::vector<bool> mask(t.pixels());
-    for (int i = 0; i < t.pixels(); ++i) mask[i] = t.redSphere(i);
+    for (int i = 0; i < t.pixels(); ++i)
+      mask[i] = t.redSphere(i);
     if (f >= 6) {
       const int w = kSceneSize.x, h = kSceneSize.y;
       for (int y = 2; y < h - 2; ++y)
         for (int x = 2; x < w - 2; ++x) {
           const int i = y * w + x;
-          if (!prevMask[i] || mask[i]) continue;
+          if (!prevMask[i] || mask[i])
+            continue;
           bool nearEdge = false; // the clip box of pixels next to the new edge contains the sphere
           for (int dy = -2; dy <= 2; ++dy)
-            for (int dx = -2; dx <= 2; ++dx) nearEdge = nearEdge || mask[i + dy * w + dx];
-          if (nearEdge) continue;
+            for (int dx = -2; dx <= 2; ++dx)
+              nearEdge = nearEdge || mask[i + dy * w + dx];
+          if (nearEdge)
+            continue;
           ghost += TaaScene::absDiff(t.out, t.cur, i);
           contrast += TaaScene::absDiff(t.prevCur, t.cur, i);
           ++n;
@@ -167,14 +176,16 @@ TEST(Taa, WithoutTheClipTheSameEdgeGhosts) { // the control: the metric above ca
 TEST(Taa, OffScreenHistoryIsRejected) {
   REQUIRE_GL();
   TaaScene t;
-  for (int f = 0; f < 4; ++f) t.frame();
+  for (int f = 0; f < 4; ++f)
+    t.frame();
   t.scene.inputs.camera.position += glm::vec3(1.0f, 0.0f, 0.0f); // content slides in from one side
   t.frame();
   int offScreen = 0, onScreenBlended = 0;
   for (int y = 0; y < kSceneSize.y; ++y)
     for (int x = 0; x < kSceneSize.x; ++x) {
       const int i = y * kSceneSize.x + x;
-      if (t.albedo[i * 4 + 3] < 0.5f) continue; // sky carries no motion
+      if (t.albedo[i * 4 + 3] < 0.5f)
+        continue; // sky carries no motion
       const float prevU = (static_cast<float>(x) + 0.5f) / static_cast<float>(kSceneSize.x) - t.motion[i * 4];
       const bool blended = TaaScene::absDiff(t.out, t.cur, i) > 0.0f;
       if (prevU > 1.03f || prevU < -0.03f) {

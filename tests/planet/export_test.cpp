@@ -25,7 +25,8 @@ std::string readAll(const fs::path& p) {
 
 std::uint32_t le32(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
+  for (int i = 3; i >= 0; --i)
+    v = (v << 8) | static_cast<unsigned char>(s[at + i]);
   return v;
 }
 float leF32(const std::string& s, std::size_t at) {
@@ -58,7 +59,8 @@ TEST(MeshExport, PlyRoundTrip) {
   std::istringstream header(bytes.substr(0, end));
   std::string line;
   std::vector<std::string> lines;
-  while (std::getline(header, line)) lines.push_back(line);
+  while (std::getline(header, line))
+    lines.push_back(line);
   ASSERT_GE(lines.size(), 3u);
   EXPECT_EQ(lines[0], "ply");
   EXPECT_EQ(lines[1], "format binary_little_endian 1.0");
@@ -67,9 +69,12 @@ TEST(MeshExport, PlyRoundTrip) {
     std::istringstream ls(l);
     std::string a, b;
     ls >> a >> b;
-    if (a == "element" && b == "vertex") ls >> vertices;
-    if (a == "element" && b == "face") ls >> faces;
-    if (a == "property" && b == "float") ++properties;
+    if (a == "element" && b == "vertex")
+      ls >> vertices;
+    if (a == "element" && b == "face")
+      ls >> faces;
+    if (a == "property" && b == "float")
+      ++properties;
   }
   EXPECT_EQ(vertices, soup.size());
   EXPECT_EQ(faces, soup.size() / 3);
@@ -86,7 +91,8 @@ TEST(MeshExport, PlyRoundTrip) {
   const std::size_t faceAt = body + vertices * 24;
   for (std::size_t f : {std::size_t{0}, faces - 1}) {
     EXPECT_EQ(static_cast<unsigned char>(bytes[faceAt + f * 13]), 3u);
-    for (std::uint32_t k = 0; k < 3; ++k) EXPECT_EQ(le32(bytes, faceAt + f * 13 + 1 + 4 * k), 3 * f + k);
+    for (std::uint32_t k = 0; k < 3; ++k)
+      EXPECT_EQ(le32(bytes, faceAt + f * 13 + 1 + 4 * k), 3 * f + k);
   }
 }
 
@@ -103,7 +109,8 @@ TEST(MeshExport, NpyRoundTripInZYXOrder) {
   EXPECT_EQ(bytes.substr(0, 6), std::string("\x93NUMPY", 6));
   EXPECT_EQ(bytes[6], 1);
   EXPECT_EQ(bytes[7], 0);
-  const std::size_t headerLen = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+  const std::size_t headerLen =
+      static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
   EXPECT_EQ((10 + headerLen) % 64, 0u);
   const std::string header = bytes.substr(10, headerLen);
   EXPECT_EQ(header.back(), '\n');
@@ -113,11 +120,14 @@ TEST(MeshExport, NpyRoundTripInZYXOrder) {
   const int n = d.size();
   ASSERT_EQ(bytes.size(), 10 + headerLen + static_cast<std::size_t>(n) * n * n * 4);
   // C order of shape (z, y, x): flat index ((z * n) + y) * n + x.
-  auto element = [&](int z, int y, int x) { return leF32(bytes, 10 + headerLen + 4 * (static_cast<std::size_t>(z * n + y) * n + x)); };
+  auto element = [&](int z, int y, int x) {
+    return leF32(bytes, 10 + headerLen + 4 * (static_cast<std::size_t>(z * n + y) * n + x));
+  };
   EXPECT_EQ(element(3, 2, 1), 123.5f);
   EXPECT_EQ(element(20, 5, 9), d.at(9, 5, 20));
   EXPECT_EQ(element(0, 0, 0), kBorderDensity);
-  EXPECT_EQ(0, std::memcmp(bytes.data() + 10 + headerLen, d.data().data(), d.data().size() * 4)); // little-endian host
+  EXPECT_EQ(0, std::memcmp(bytes.data() + 10 + headerLen, d.data().data(),
+                           d.data().size() * 4)); // little-endian host
 }
 
 TEST(MeshExport, FailuresReportAndLeaveNoFiles) {

@@ -19,7 +19,8 @@ void expectClosed(const std::vector<MeshVertex>& soup, float cell) {
   ASSERT_EQ(soup.size() % 3, 0u);
   const WeldedMesh mesh = weldVertices(soup, 1e-4f * cell);
   const ClosednessReport r = checkClosed(mesh);
-  EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary, " << r.nonManifoldEdges << " non-manifold edges of " << r.edges;
+  EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary, " << r.nonManifoldEdges << " non-manifold edges of "
+                        << r.edges;
   EXPECT_TRUE(r.consistent) << r.sameDirectionEdges << " edges traversed twice the same way";
   EXPECT_EQ(r.edges * 2, mesh.indices.size()); // closed triangle mesh: E = 3F/2
 }
@@ -40,10 +41,13 @@ std::size_t bruteForceTriangles(const PlanetDensity& d) {
     for (int y = 0; y < n - 1; ++y)
       for (int x = 0; x < n - 1; ++x) {
         int cube = 0;
-        const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-        for (int c = 0; c < 8; ++c) cube |= (d.at(x + corner[c][0], y + corner[c][1], z + corner[c][2]) < 0.0f) << c;
+        const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+        for (int c = 0; c < 8; ++c)
+          cube |= (d.at(x + corner[c][0], y + corner[c][1], z + corner[c][2]) < 0.0f) << c;
         int entries = 0;
-        while (entries < 16 && kTriangleTable[cube * 16 + entries] != -1) ++entries;
+        while (entries < 16 && kTriangleTable[cube * 16 + entries] != -1)
+          ++entries;
         total += entries / 3;
       }
   return total;
@@ -64,7 +68,8 @@ TEST(McTables, EdgeTableMatchesTriangleRowsAndCornerNumbering) {
     ASSERT_EQ(entries % 3, 0);
     EXPECT_EQ(used, kEdgeTable[c]) << "case " << c;
     EXPECT_EQ(triangleCount(c), entries / 3);
-    for (int i = entries; i < 16; ++i) ASSERT_EQ(kTriangleTable[c * 16 + i], -1);
+    for (int i = entries; i < 16; ++i)
+      ASSERT_EQ(kTriangleTable[c * 16 + i], -1);
     // Complementary cases cross the same edges.
     EXPECT_EQ(kEdgeTable[c], kEdgeTable[255 - c]);
   }
@@ -85,7 +90,8 @@ TEST(CpuMarcher, DefaultPlanetIsClosedWithUnitNormals) {
   EXPECT_EQ(soup.size() / 3, bruteForceTriangles(d));
   EXPECT_EQ(soup.size() / 3, countTriangles(gridOf(d)));
   // Every vertex lies inside the volume, strictly within the outer ring of cells.
-  for (const MeshVertex& v : soup) ASSERT_LE(glm::compMax(glm::abs(glm::vec3(v.position))), kVolumeHalfExtent - d.cellSize() * 0.5f);
+  for (const MeshVertex& v : soup)
+    ASSERT_LE(glm::compMax(glm::abs(glm::vec3(v.position))), kVolumeHalfExtent - d.cellSize() * 0.5f);
 }
 
 TEST(CpuMarcher, StaysClosedAfterEditsAtTheVolumeBounds) {
@@ -113,7 +119,8 @@ TEST(CpuMarcher, PlainSphereIsAccurateAndFacesOutward) {
   auto& v = d.mutableData();
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) v[x + n * (y + n * z)] = glm::length(d.worldOf({x, y, z}) - centre) - radius;
+      for (int x = 0; x < n; ++x)
+        v[x + n * (y + n * z)] = glm::length(d.worldOf({x, y, z}) - centre) - radius;
   d.markAllDirty();
   const std::vector<MeshVertex> soup = marchCubes(d);
   expectClosed(soup, d.cellSize());
@@ -128,14 +135,18 @@ TEST(CpuMarcher, PlainSphereIsAccurateAndFacesOutward) {
   for (std::size_t t = 0; t < soup.size(); t += 3) {
     const glm::vec3 a(soup[t].position), b(soup[t + 1].position), c(soup[t + 2].position);
     const glm::vec3 faceNormal = glm::cross(b - a, c - a); // counter-clockwise seen from outside
-    if (glm::length(faceNormal) < 1e-8f) continue;
-    ASSERT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f - centre), 0.0f) << "triangle " << t / 3 << " winds inward";
+    if (glm::length(faceNormal) < 1e-8f)
+      continue;
+    ASSERT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f - centre), 0.0f)
+        << "triangle " << t / 3 << " winds inward";
   }
   // Surface area of the mesh approaches 4 pi r^2.
   double area = 0.0;
   for (std::size_t t = 0; t < soup.size(); t += 3)
-    area += 0.5 * glm::length(glm::cross(glm::vec3(soup[t + 1].position - soup[t].position), glm::vec3(soup[t + 2].position - soup[t].position)));
-  EXPECT_NEAR(area, 4.0 * 3.14159265358979 * radius * radius, 0.03 * 4.0 * 3.14159265358979 * radius * radius);
+    area += 0.5 * glm::length(glm::cross(glm::vec3(soup[t + 1].position - soup[t].position),
+                                         glm::vec3(soup[t + 2].position - soup[t].position)));
+  EXPECT_NEAR(area, 4.0 * 3.14159265358979 * radius * radius,
+              0.03 * 4.0 * 3.14159265358979 * radius * radius);
 }
 
 TEST(CpuMarcher, TriangleCountMatchesBruteForceOnManySeeds) {
@@ -155,17 +166,19 @@ TEST(MeshTools, CompareSoupsIsOrderIndependentAndSeesDifferences) {
   std::mt19937 rng(1);
   for (std::size_t t = b.size() / 3 - 1; t > 0; --t) {
     const std::size_t j = std::uniform_int_distribution<std::size_t>(0, t)(rng);
-    for (int k = 0; k < 3; ++k) std::swap(b[3 * t + k], b[3 * j + k]);
+    for (int k = 0; k < 3; ++k)
+      std::swap(b[3 * t + k], b[3 * j + k]);
   }
   const float tol = 1e-4f * d.cellSize();
-  for (MeshVertex& v : b) v.position.x += 0.3f * tol;
+  for (MeshVertex& v : b)
+    v.position.x += 0.3f * tol;
   SoupComparison c = compareSoups(a, b, tol);
   EXPECT_TRUE(c.sameTriangleCount());
   EXPECT_TRUE(c.sameVertexSet()) << c.unmatchedA << " / " << c.unmatchedB;
   EXPECT_LT(c.maxNormalDelta, 1e-6f);
 
   b[7].position.y += 0.5f; // one vertex moved well beyond tolerance
-  b.resize(b.size() - 3);   // and one triangle fewer
+  b.resize(b.size() - 3);  // and one triangle fewer
   c = compareSoups(a, b, tol);
   EXPECT_FALSE(c.sameTriangleCount());
   EXPECT_FALSE(c.sameVertexSet());

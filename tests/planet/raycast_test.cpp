@@ -21,7 +21,8 @@ void fillSphere(PlanetDensity& d, glm::vec3 centre, float radius) {
   auto& v = d.mutableData();
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) v[x + n * (y + n * z)] = glm::length(d.worldOf({x, y, z}) - centre) - radius;
+      for (int x = 0; x < n; ++x)
+        v[x + n * (y + n * z)] = glm::length(d.worldOf({x, y, z}) - centre) - radius;
   d.markAllDirty();
 }
 
@@ -29,7 +30,8 @@ glm::vec3 randomUnit(std::mt19937& rng) {
   std::normal_distribution<float> g(0.0f, 1.0f);
   for (;;) {
     const glm::vec3 v(g(rng), g(rng), g(rng));
-    if (glm::length(v) > 1e-3f) return glm::normalize(v);
+    if (glm::length(v) > 1e-3f)
+      return glm::normalize(v);
   }
 }
 
@@ -84,13 +86,16 @@ TEST_F(SphereRaycast, FromInsideTheVolumeErrIsBelowAHundredthOfACell) {
 }
 
 TEST_F(SphereRaycast, MissesAndShortRaysReturnNothing) {
-  EXPECT_FALSE(d_.raycast({0, 0, 60}, {0, 0, 1}, 100.0f).has_value());     // pointing away
-  EXPECT_FALSE(d_.raycast({0, 40, 60}, {0, 0, -1}, 500.0f).has_value());   // passes beside the volume
-  EXPECT_FALSE(d_.raycast({0, 0, 60}, {0, 0, -1}, 20.0f).has_value());     // stops before the surface
-  EXPECT_FALSE(d_.raycast({0, 30, 0}, {1, 0, 0}, 100.0f).has_value());     // inside, parallel to the surface
+  EXPECT_FALSE(d_.raycast({0, 0, 60}, {0, 0, 1}, 100.0f).has_value());   // pointing away
+  EXPECT_FALSE(d_.raycast({0, 40, 60}, {0, 0, -1}, 500.0f).has_value()); // passes beside the volume
+  EXPECT_FALSE(d_.raycast({0, 0, 60}, {0, 0, -1}, 20.0f).has_value());   // stops before the surface
+  EXPECT_FALSE(d_.raycast({0, 30, 0}, {1, 0, 0}, 100.0f).has_value());   // inside, parallel to the surface
   const auto justEnough = d_.raycast({0, 0, 60}, {0, 0, -1}, 60.0f - kSphereRadius - kCentre.z + 0.1f);
   ASSERT_TRUE(justEnough.has_value());
-  EXPECT_NEAR(justEnough->position.z, kCentre.z + std::sqrt(kSphereRadius * kSphereRadius - glm::dot(glm::vec2(kCentre), glm::vec2(kCentre))), 0.01f);
+  EXPECT_NEAR(justEnough->position.z,
+              kCentre.z +
+                  std::sqrt(kSphereRadius * kSphereRadius - glm::dot(glm::vec2(kCentre), glm::vec2(kCentre))),
+              0.01f);
 }
 
 TEST_F(SphereRaycast, StartingInsideSolidHitsImmediately) {

@@ -55,7 +55,8 @@ TEST(KeyNames, ForwardAndReverse) {
   // Every named key round-trips and fits the InputState key table.
   for (int code = 0; code <= GLFW_KEY_LAST; ++code) {
     std::string_view n = keyName(code);
-    if (n.empty()) continue;
+    if (n.empty())
+      continue;
     EXPECT_EQ(keyFromName(n), code) << n;
     EXPECT_LT(code, kMaxKeys);
   }
@@ -115,17 +116,20 @@ TEST(InputScript, ErrorsNameFileAndLine) {
             "t.script:2: unknown button 'middle' (expected left or right)");
   EXPECT_EQ(parseError("-3 key W down"), "t.script:1: negative frame '-3'");
   EXPECT_EQ(parseError("x key W down"), "t.script:1: bad frame number 'x' (expected a non-negative integer)");
-  EXPECT_EQ(parseError("1.5 key W down"), "t.script:1: bad frame number '1.5' (expected a non-negative integer)");
+  EXPECT_EQ(parseError("1.5 key W down"),
+            "t.script:1: bad frame number '1.5' (expected a non-negative integer)");
   EXPECT_EQ(parseError("1 key W sideways"), "t.script:1: expected down or up, got 'sideways'");
   EXPECT_EQ(parseError("1 button left pressed"), "t.script:1: expected down or up, got 'pressed'");
-  EXPECT_EQ(parseError("1\n2 mouse 1 zz"), "t.script:1: missing event after the frame (expected key, mouse, button or wheel)");
+  EXPECT_EQ(parseError("1\n2 mouse 1 zz"),
+            "t.script:1: missing event after the frame (expected key, mouse, button or wheel)");
   EXPECT_EQ(parseError("0 wheel 1\n1 mouse 1 zz"), "t.script:2: bad number 'zz' for mouse dy");
   EXPECT_EQ(parseError("1 mouse 1x 2"), "t.script:1: bad number '1x' for mouse dx");
   EXPECT_EQ(parseError("1 wheel nan"), "t.script:1: bad number 'nan' for wheel steps");
   EXPECT_EQ(parseError("1 wheel inf"), "t.script:1: bad number 'inf' for wheel steps");
   EXPECT_EQ(parseError("1 jump"), "t.script:1: unknown event 'jump' (expected key, mouse, button or wheel)");
   EXPECT_EQ(parseError("1 key W"), "t.script:1: too few fields, expected '<frame> key <NAME> down|up'");
-  EXPECT_EQ(parseError("1 wheel 1 2"), "t.script:1: unexpected trailing text '2', expected '<frame> wheel <steps>'");
+  EXPECT_EQ(parseError("1 wheel 1 2"),
+            "t.script:1: unexpected trailing text '2', expected '<frame> wheel <steps>'");
   EXPECT_EQ(parseError("99999999999999999999999 key W down"),
             "t.script:1: frame number out of range '99999999999999999999999'");
   // The first bad line is reported, even when later lines are bad too.
@@ -160,7 +164,9 @@ TEST(InputScript, LoadFromFile) {
   }
   auto r = loadInputScript(path);
   EXPECT_FALSE(r.ok());
-  EXPECT_EQ(r.error, path.string() + ":2: unknown key name 'BAD' (GLFW names without GLFW_KEY_, e.g. W, SPACE, LEFT_SHIFT)");
+  EXPECT_EQ(r.error,
+            path.string() +
+                ":2: unknown key name 'BAD' (GLFW names without GLFW_KEY_, e.g. W, SPACE, LEFT_SHIFT)");
   {
     std::ofstream f(path);
     f << "1 key SPACE down\n";
@@ -236,7 +242,7 @@ TEST(ScriptPlayer, AppliesEventsOfEachFrameWithEdges) {
   st.endFrame();
 
   EXPECT_EQ(player.apply(2, st), 1u);
-  EXPECT_TRUE(st.down(GLFW_KEY_W)); // held
+  EXPECT_TRUE(st.down(GLFW_KEY_W));     // held
   EXPECT_FALSE(st.pressed(GLFW_KEY_W)); // edge only on its frame
   EXPECT_TRUE(st.button(MouseButton::Left));
   EXPECT_TRUE(st.buttonPressed[0]);

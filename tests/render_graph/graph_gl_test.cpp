@@ -164,9 +164,9 @@ TEST(RenderGraphGl, ComputeThenIndirectDrawIsCorrectWithTheDerivedBarrier) {
   const MarchData& march = buildFrame(g, f, /*declareReads=*/true);
   g.compile();
   EXPECT_TRUE(glIsTexture(g.physicalId(march.scratch))); // the pool made a real GL texture
-  EXPECT_FALSE(g.isCulled("march")); // kept alive by the imported buffers it writes
-  EXPECT_EQ(g.barriersBefore("terrain"),
-            GLbitfield(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT));
+  EXPECT_FALSE(g.isCulled("march"));                     // kept alive by the imported buffers it writes
+  EXPECT_EQ(g.barriersBefore("terrain"), GLbitfield(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT |
+                                                    GL_TEXTURE_FETCH_BARRIER_BIT));
   g.execute();
   const auto px = f.centre();
   EXPECT_EQ(px[0], 255); // the indirect draw covered the target...

@@ -21,19 +21,29 @@ struct Chain {
 Chain buildChain(RenderGraph& g, const TextureDesc& zDesc) {
   Chain c;
   TextureHandle out = g.importTexture("out", kA, 500);
-  g.addPass<Empty>("a", [&](PassBuilder& b, Empty&) { c.x = b.write(b.create("x", kA), Usage::ColorAttachment); }, noop);
-  g.addPass<Empty>("b", [&](PassBuilder& b, Empty&) {
-    b.read(c.x, Usage::Sampled);
-    c.y = b.write(b.create("y", kA), Usage::ColorAttachment);
-  }, noop);
-  g.addPass<Empty>("c", [&](PassBuilder& b, Empty&) {
-    b.read(c.y, Usage::Sampled);
-    c.z = b.write(b.create("z", zDesc), Usage::StorageWrite);
-  }, noop);
-  g.addPass<Empty>("d", [&](PassBuilder& b, Empty&) {
-    b.read(c.z, Usage::Sampled);
-    out = b.write(out, Usage::ColorAttachment);
-  }, noop);
+  g.addPass<Empty>(
+      "a", [&](PassBuilder& b, Empty&) { c.x = b.write(b.create("x", kA), Usage::ColorAttachment); }, noop);
+  g.addPass<Empty>(
+      "b",
+      [&](PassBuilder& b, Empty&) {
+        b.read(c.x, Usage::Sampled);
+        c.y = b.write(b.create("y", kA), Usage::ColorAttachment);
+      },
+      noop);
+  g.addPass<Empty>(
+      "c",
+      [&](PassBuilder& b, Empty&) {
+        b.read(c.y, Usage::Sampled);
+        c.z = b.write(b.create("z", zDesc), Usage::StorageWrite);
+      },
+      noop);
+  g.addPass<Empty>(
+      "d",
+      [&](PassBuilder& b, Empty&) {
+        b.read(c.z, Usage::Sampled);
+        out = b.write(out, Usage::ColorAttachment);
+      },
+      noop);
   return c;
 }
 
@@ -88,12 +98,14 @@ TEST(ResourcePool, SecondFrameCreatesNothingAndIdleEntriesAreFreed) {
   // Frames that need no transients: entries survive maxIdleFrames frames, then go.
   for (int frame = 0; frame < 2; ++frame) {
     RenderGraph g(runtime);
-    g.addPass<Empty>("idle", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
+    g.addPass<Empty>(
+        "idle", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
     g.execute();
     EXPECT_EQ(backend.liveTextures, 2) << frame;
   }
   RenderGraph g(runtime);
-  g.addPass<Empty>("idle", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
+  g.addPass<Empty>(
+      "idle", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
   g.execute();
   EXPECT_EQ(backend.liveTextures, 0);
   EXPECT_EQ(runtime.pool().textureCounters().destroyed, 2u);
@@ -105,11 +117,17 @@ TEST(ResourcePool, TransientBuffersArePooledToo) {
   for (int frame = 0; frame < 2; ++frame) {
     RenderGraph g(runtime);
     BufferHandle b1;
-    g.addPass<Empty>("fill", [&](PassBuilder& b, Empty&) { b1 = b.write(b.create("hist", BufferDesc{1024}), Usage::SsboWrite); }, noop);
-    g.addPass<Empty>("use", [&](PassBuilder& b, Empty&) {
-      b.read(b1, Usage::SsboRead);
-      b.sideEffect();
-    }, noop);
+    g.addPass<Empty>(
+        "fill",
+        [&](PassBuilder& b, Empty&) { b1 = b.write(b.create("hist", BufferDesc{1024}), Usage::SsboWrite); },
+        noop);
+    g.addPass<Empty>(
+        "use",
+        [&](PassBuilder& b, Empty&) {
+          b.read(b1, Usage::SsboRead);
+          b.sideEffect();
+        },
+        noop);
     g.execute();
     EXPECT_NE(g.physicalId(b1), 0u);
   }
@@ -121,9 +139,12 @@ TEST(ResourcePool, TransientBuffersArePooledToo) {
 namespace {
 void timedFrame(GraphRuntime& runtime) {
   RenderGraph g(runtime);
-  g.addPass<Empty>("p0", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
-  g.addPass<Empty>("p1", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
-  g.addPass<Empty>("culled", [](PassBuilder&, Empty&) {}, noop);
+  g.addPass<Empty>(
+      "p0", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
+  g.addPass<Empty>(
+      "p1", [](PassBuilder& b, Empty&) { b.sideEffect(); }, noop);
+  g.addPass<Empty>(
+      "culled", [](PassBuilder&, Empty&) {}, noop);
   g.execute();
 }
 } // namespace
@@ -133,7 +154,8 @@ TEST(PassStats, GpuTimesArriveLateFromTheRingWithoutStalling) {
   backend.queryLatencyFrames = 2;
   backend.nsPerTimestamp = 250'000; // each pass spans one tick: 0.25 ms
   GraphRuntime runtime(backend, RuntimeOptions{.timerFrames = 4});
-  for (int i = 0; i < 10; ++i) timedFrame(runtime);
+  for (int i = 0; i < 10; ++i)
+    timedFrame(runtime);
   EXPECT_EQ(backend.resultReadsBeforeAvailable, 0);
   const PassStats p0 = runtime.stats().summary("p0");
   EXPECT_EQ(p0.cpu.samples, 10u);
@@ -147,14 +169,16 @@ TEST(PassStats, GpuTimesArriveLateFromTheRingWithoutStalling) {
   EXPECT_FALSE(runtime.stats().has("culled"));
   EXPECT_EQ(runtime.timers().dropped(), 0u);
   // Order of names is execution order (the HUD lists them this way).
-  EXPECT_EQ(runtime.stats().names(), (std::vector<std::string>{std::string(GraphRuntime::kFrameStatsName), "p0", "p1"}));
+  EXPECT_EQ(runtime.stats().names(),
+            (std::vector<std::string>{std::string(GraphRuntime::kFrameStatsName), "p0", "p1"}));
 }
 
 TEST(PassStats, QueriesSlowerThanTheRingAreDroppedNotWaitedFor) {
   NullBackend backend;
   backend.queryLatencyFrames = 100;
   GraphRuntime runtime(backend, RuntimeOptions{.timerFrames = 3});
-  for (int i = 0; i < 8; ++i) timedFrame(runtime);
+  for (int i = 0; i < 8; ++i)
+    timedFrame(runtime);
   EXPECT_EQ(backend.resultReadsBeforeAvailable, 0);
   EXPECT_EQ(runtime.stats().summary("p0").gpu.samples, 0u);
   EXPECT_EQ(runtime.timers().dropped(), 2u * 5u); // frames 0..4's slots came round, 2 passes each
@@ -164,7 +188,8 @@ TEST(PassStats, QueriesSlowerThanTheRingAreDroppedNotWaitedFor) {
 TEST(PassStats, FinishModeTimesWithGlFinishAndNoQueries) {
   NullBackend backend;
   GraphRuntime runtime(backend, RuntimeOptions{.timing = TimingMode::FinishCpu});
-  for (int i = 0; i < 3; ++i) timedFrame(runtime);
+  for (int i = 0; i < 3; ++i)
+    timedFrame(runtime);
   EXPECT_EQ(backend.liveQueries, 0);
   EXPECT_EQ(backend.finishCalls, 3 * 2 * 2); // before and after each surviving pass
   const PassStats p1 = runtime.stats().summary("p1");
@@ -176,7 +201,8 @@ TEST(PassStats, FinishModeTimesWithGlFinishAndNoQueries) {
 TEST(PassStats, MedianAndP95UseTheRecordedHistory) {
   PassStatsTable table(100);
   const int i = table.indexOf("pass");
-  for (int v = 1; v <= 20; ++v) table.recordCpu(i, v); // 1..20 ms
+  for (int v = 1; v <= 20; ++v)
+    table.recordCpu(i, v); // 1..20 ms
   const PassStats s = table.summary("pass");
   EXPECT_EQ(s.cpu.samples, 20u);
   EXPECT_DOUBLE_EQ(s.cpu.lastMs, 20.0);
@@ -184,6 +210,7 @@ TEST(PassStats, MedianAndP95UseTheRecordedHistory) {
   EXPECT_DOUBLE_EQ(s.cpu.p95Ms, 19.0); // nearest rank: ceil(0.95 * 20) = 19th
   PassStatsTable small(4);
   const int j = small.indexOf("p");
-  for (int v = 1; v <= 10; ++v) small.recordCpu(j, v); // only 7..10 remain
+  for (int v = 1; v <= 10; ++v)
+    small.recordCpu(j, v); // only 7..10 remain
   EXPECT_DOUBLE_EQ(small.summary("p").cpu.medianMs, 8.5);
 }

@@ -37,8 +37,10 @@ Image pattern(int w, int h) {
 constexpr int kW = 64, kH = 32, kBig = 7, kSmall = 3;
 Image perturbed(const Image& base) {
   Image img = base;
-  for (int i = 0; i < kBig; ++i) img.pixel(i * 5, i * 2)[0] += 10;
-  for (int i = 0; i < kSmall; ++i) img.pixel(60 - i, 31)[1] += 3;
+  for (int i = 0; i < kBig; ++i)
+    img.pixel(i * 5, i * 2)[0] += 10;
+  for (int i = 0; i < kSmall; ++i)
+    img.pixel(60 - i, 31)[1] += 3;
   return img;
 }
 
@@ -48,7 +50,9 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-std::string imgdiffBinary() { return (fs::path(tt::terranautBinary()).parent_path() / "imgdiff").string(); }
+std::string imgdiffBinary() {
+  return (fs::path(tt::terranautBinary()).parent_path() / "imgdiff").string();
+}
 
 int runImgdiff(const std::string& args, std::string* out = nullptr) {
   return tt::runCommand(imgdiffBinary() + " " + args, out);
@@ -273,15 +277,18 @@ TEST_F(GoldenHelper, MismatchWritesActualAndDiffAndPassClearsThem) {
 
 TEST_F(GoldenHelper, ExactAndWithinDefaultTolerance) {
   Image golden(100, 100);
-  for (size_t i = 0; i < golden.rgba.size(); ++i) golden.rgba[i] = static_cast<std::uint8_t>(i * 31 % 251);
+  for (size_t i = 0; i < golden.rgba.size(); ++i)
+    golden.rgba[i] = static_cast<std::uint8_t>(i * 31 % 251);
   ASSERT_TRUE(app::writePng(root_ / "golden" / "h.png", golden));
   EXPECT_TRUE(tt::matchesGolden("h", golden));
   Image near = golden;
-  near.pixel(50, 50)[0] ^= 0x80;                         // 1 of 10000 pixels far off = 0.01%: allowed
-  for (int x = 0; x < 100; ++x) near.pixel(x, 7)[2] = static_cast<std::uint8_t>(std::min(255, near.pixel(x, 7)[2] + 5));
+  near.pixel(50, 50)[0] ^= 0x80; // 1 of 10000 pixels far off = 0.01%: allowed
+  for (int x = 0; x < 100; ++x)
+    near.pixel(x, 7)[2] = static_cast<std::uint8_t>(std::min(255, near.pixel(x, 7)[2] + 5));
   EXPECT_TRUE(tt::matchesGolden("h", near));
   Image far = golden;
-  for (int x = 0; x < 11; ++x) far.pixel(x, 0)[1] ^= 0x80; // 11 pixels = 0.11%: not allowed
+  for (int x = 0; x < 11; ++x)
+    far.pixel(x, 0)[1] ^= 0x80; // 11 pixels = 0.11%: not allowed
   EXPECT_FALSE(tt::matchesGolden("h", far));
   EXPECT_FALSE(tt::matchesGolden("h", pattern(10, 10))); // size differs
 }
@@ -291,8 +298,9 @@ TEST_F(GoldenHelper, PromoteScriptTurnsActualsIntoGoldens) {
   EXPECT_FALSE(tt::matchesGolden("promo", img, {}, "Mesa llvmpipe | 4.5 Mesa 22.3.6"));
   const fs::path dest = root_ / "promoted";
   std::string out;
-  const std::string cmd = "GOLDEN_DIR='" + dest.string() + "' '" + (tt::sourceDir() / "tools" / "promote-goldens.sh").string() +
-                          "' '" + (root_ / "out").string() + "'";
+  const std::string cmd = "GOLDEN_DIR='" + dest.string() + "' '" +
+                          (tt::sourceDir() / "tools" / "promote-goldens.sh").string() + "' '" +
+                          (root_ / "out").string() + "'";
   ASSERT_EQ(tt::runCommand(cmd, &out), 0) << out;
   auto promoted = app::readPng(dest / "promo.png");
   ASSERT_TRUE(promoted) << out;
@@ -305,8 +313,10 @@ TEST_F(GoldenHelper, PromoteScriptTurnsActualsIntoGoldens) {
   EXPECT_EQ(l2.rfind("cpu_vendor: ", 0), 0u) << l2;
   EXPECT_GT(l2.size(), std::string("cpu_vendor: ").size());
   // Nothing to promote is an error, not a silent success.
-  EXPECT_EQ(tt::runCommand("GOLDEN_DIR='" + dest.string() + "' '" + (tt::sourceDir() / "tools" / "promote-goldens.sh").string() +
-                           "' '" + dest.string() + "'"), 1);
+  EXPECT_EQ(tt::runCommand("GOLDEN_DIR='" + dest.string() + "' '" +
+                           (tt::sourceDir() / "tools" / "promote-goldens.sh").string() + "' '" +
+                           dest.string() + "'"),
+            1);
   tt::overrideGoldenDirs(dest, root_ / "out");
   EXPECT_TRUE(tt::matchesGolden("promo", img));
 }

@@ -16,7 +16,8 @@ using namespace terranaut::app;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: imgdiff A.png B.png [--diff out.png] [--max-abs N] [--min-psnr X] [--threshold T] [--max-fraction F]\n"
+    "usage: imgdiff A.png B.png [--diff out.png] [--max-abs N] [--min-psnr X] [--threshold T] "
+    "[--max-fraction F]\n"
     "  --diff out.png     write the amplified absolute difference\n"
     "  --max-abs N        fail when any channel differs by more than N (0..255)\n"
     "  --min-psnr X       fail when PSNR (dB, over RGBA) is below X\n"
@@ -35,7 +36,8 @@ struct Args {
 bool parseIntIn(std::string_view s, int lo, int hi, int& out) {
   int v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || v < lo || v > hi) return false;
+  if (ec != std::errc() || p != s.data() + s.size() || v < lo || v > hi)
+    return false;
   out = v;
   return true;
 }
@@ -43,7 +45,8 @@ bool parseIntIn(std::string_view s, int lo, int hi, int& out) {
 bool parseDouble(std::string_view s, double& out) {
   double v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || std::isnan(v)) return false;
+  if (ec != std::errc() || p != s.data() + s.size() || std::isnan(v))
+    return false;
   out = v;
   return true;
 }
@@ -79,22 +82,26 @@ int main(int argc, char** argv) {
         name != "--max-fraction")
       return usage("unknown flag '" + name + "'");
     if (!haveValue) {
-      if (i + 1 >= argc) return usage(name + ": missing value");
+      if (i + 1 >= argc)
+        return usage(name + ": missing value");
       value = argv[++i];
     }
     if (name == "--diff") {
-      if (value.empty()) return usage("--diff: expected a file name");
+      if (value.empty())
+        return usage("--diff: expected a file name");
       args.diff = value;
     } else if (name == "--max-abs") {
       int v;
-      if (!parseIntIn(value, 0, 255, v)) return usage("--max-abs: expected an integer 0..255, got '" + value + "'");
+      if (!parseIntIn(value, 0, 255, v))
+        return usage("--max-abs: expected an integer 0..255, got '" + value + "'");
       args.maxAbs = v;
     } else if (name == "--threshold") {
       if (!parseIntIn(value, 0, 255, args.threshold))
         return usage("--threshold: expected an integer 0..255, got '" + value + "'");
     } else if (name == "--min-psnr") {
       double v;
-      if (!parseDouble(value, v)) return usage("--min-psnr: expected a number, got '" + value + "'");
+      if (!parseDouble(value, v))
+        return usage("--min-psnr: expected a number, got '" + value + "'");
       args.minPsnr = v;
     } else {
       double v;
@@ -103,7 +110,8 @@ int main(int argc, char** argv) {
       args.maxFraction = v;
     }
   }
-  if (positional.size() != 2) return usage("expected two images, got " + std::to_string(positional.size()));
+  if (positional.size() != 2)
+    return usage("expected two images, got " + std::to_string(positional.size()));
   args.a = positional[0];
   args.b = positional[1];
 
@@ -129,8 +137,10 @@ int main(int argc, char** argv) {
   std::printf("size: %dx%d\n", m->width, m->height);
   std::printf("max_abs: %d\n", m->maxAbs);
   std::printf("mean_abs: %.6f\n", m->meanAbs);
-  if (std::isinf(m->psnr)) std::printf("psnr: inf\n");
-  else std::printf("psnr: %.4f dB\n", m->psnr);
+  if (std::isinf(m->psnr))
+    std::printf("psnr: inf\n");
+  else
+    std::printf("psnr: %.4f dB\n", m->psnr);
   std::printf("fraction_over: %.8f (%zu pixels differ by more than %d)\n", m->fractionOver, m->pixelsOver,
               m->threshold);
   std::printf("%s\n", metricsJson(*m).c_str());

@@ -30,21 +30,28 @@ void weigh(BodyPart& part, std::initializer_list<int> candidates) {
       w.emplace_back(x, j);
       total += x;
     }
-    for (auto& e : w) e.first /= total;
-    std::sort(w.begin(), w.end(), [](auto& a, auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    for (auto& e : w)
+      e.first /= total;
+    std::sort(w.begin(), w.end(), [](auto& a, auto& b) {
+      return a.first > b.first || (a.first == b.first && a.second < b.second);
+    });
     w.resize(std::min<std::size_t>(w.size(), 4));
-    while (w.size() > 1 && w.back().first < 0.02f) w.pop_back(); // drop negligible influences
+    while (w.size() > 1 && w.back().first < 0.02f)
+      w.pop_back(); // drop negligible influences
     float kept = 0.0f;
-    for (auto& e : w) kept += e.first;
+    for (auto& e : w)
+      kept += e.first;
     // Quantise to 1/1024 so the float sum is exactly 1 (the validator checks normalisation).
     int q[4] = {0, 0, 0, 0}, used = 0;
-    for (std::size_t i = 1; i < w.size(); ++i) used += q[i] = int(std::lround(w[i].first / kept * 1024.0f));
+    for (std::size_t i = 1; i < w.size(); ++i)
+      used += q[i] = int(std::lround(w[i].first / kept * 1024.0f));
     q[0] = 1024 - used;
     glm::uvec4 ji(0u);
     glm::vec4 wi(0.0f);
     int slot = 0;
     for (std::size_t i = 0; i < w.size(); ++i) {
-      if (q[i] <= 0) continue;
+      if (q[i] <= 0)
+        continue;
       ji[slot] = unsigned(w[i].second);
       wi[slot] = float(q[i]) / 1024.0f;
       ++slot;
@@ -92,17 +99,28 @@ const std::array<JointDef, kJointCount>& joints() {
 glm::vec3 boneTip(int j) {
   const glm::vec3 p = joints()[std::size_t(j)].position;
   switch (j) {
-  case kHips: return joints()[kSpine].position;
-  case kSpine: return joints()[kChest].position;
-  case kChest: return joints()[kNeck].position;
-  case kNeck: return joints()[kHead].position;
-  case kHead: return p + glm::vec3(0, 0.2f, 0);
-  case kHandL: case kHandR: return p + glm::vec3(std::copysign(0.01f, p.x), -0.1f, 0);
-  case kFootL: case kFootR: return p + glm::vec3(0, -0.06f, 0.12f);
-  default: break;
+  case kHips:
+    return joints()[kSpine].position;
+  case kSpine:
+    return joints()[kChest].position;
+  case kChest:
+    return joints()[kNeck].position;
+  case kNeck:
+    return joints()[kHead].position;
+  case kHead:
+    return p + glm::vec3(0, 0.2f, 0);
+  case kHandL:
+  case kHandR:
+    return p + glm::vec3(std::copysign(0.01f, p.x), -0.1f, 0);
+  case kFootL:
+  case kFootR:
+    return p + glm::vec3(0, -0.06f, 0.12f);
+  default:
+    break;
   }
   for (int c = 0; c < kJointCount; ++c)
-    if (joints()[std::size_t(c)].parent == j) return joints()[std::size_t(c)].position;
+    if (joints()[std::size_t(c)].parent == j)
+      return joints()[std::size_t(c)].position;
   return p;
 }
 
@@ -111,7 +129,8 @@ std::vector<BodyPart> buildBody() {
   // Head: a round white helmet, the gold visor bulging out of its front, a dark neck ring.
   parts.push_back(part(makeEllipsoid({0, 1.62f, 0}, glm::vec3(0.18f), 20, 14), kSuit, {kHead}));
   parts.push_back(part(makeEllipsoid({0, 1.63f, 0.055f}, {0.155f, 0.125f, 0.15f}, 20, 12), kVisor, {kHead}));
-  parts.push_back(part(makeEllipsoid({0, 1.455f, 0}, {0.12f, 0.04f, 0.11f}, 16, 6), kTrim, {kNeck, kChest, kHead}));
+  parts.push_back(
+      part(makeEllipsoid({0, 1.455f, 0}, {0.12f, 0.04f, 0.11f}, 16, 6), kTrim, {kNeck, kChest, kHead}));
   // Torso, belt/pelvis, chest control box and backpack.
   parts.push_back(part(makeEllipsoid({0, 1.22f, 0}, {0.19f, 0.26f, 0.13f}, 20, 14), kSuit,
                        {kHips, kSpine, kChest, kShoulderL, kShoulderR}));
@@ -119,22 +138,27 @@ std::vector<BodyPart> buildBody() {
                        {kHips, kSpine, kUpperLegL, kUpperLegR}));
   parts.push_back(part(makeBox({0, 1.27f, 0.125f}, {0.07f, 0.05f, 0.025f}), kTrim, {kChest}));
   parts.push_back(part(makeBox({0, 1.24f, -0.19f}, {0.15f, 0.2f, 0.07f}), kGear, {kChest}));
-  parts.push_back(part(makeCapsule({0.1f, 1.46f, -0.19f}, {-0.1f, 1.46f, -0.19f}, 0.04f, 10, 3), kGear, {kChest}));
+  parts.push_back(
+      part(makeCapsule({0.1f, 1.46f, -0.19f}, {-0.1f, 1.46f, -0.19f}, 0.04f, 10, 3), kGear, {kChest}));
   for (int side = 0; side < 2; ++side) {
-    const int o = side == 0 ? 0 : kShoulderR - kShoulderL;   // arm joint offset
-    const int l = side == 0 ? 0 : kUpperLegR - kUpperLegL;   // leg joint offset
+    const int o = side == 0 ? 0 : kShoulderR - kShoulderL; // arm joint offset
+    const int l = side == 0 ? 0 : kUpperLegR - kUpperLegL; // leg joint offset
     const float sx = side == 0 ? 1.0f : -1.0f;
     const auto& J = joints();
-    parts.push_back(part(makeCapsule(J[std::size_t(kUpperArmL + o)].position, J[std::size_t(kLowerArmL + o)].position, 0.06f, 12, 3),
+    parts.push_back(part(makeCapsule(J[std::size_t(kUpperArmL + o)].position,
+                                     J[std::size_t(kLowerArmL + o)].position, 0.06f, 12, 3),
                          kSuit, {kShoulderL + o, kUpperArmL + o, kLowerArmL + o, kChest}));
-    parts.push_back(part(makeCapsule(J[std::size_t(kLowerArmL + o)].position, J[std::size_t(kHandL + o)].position, 0.052f, 12, 3),
+    parts.push_back(part(makeCapsule(J[std::size_t(kLowerArmL + o)].position,
+                                     J[std::size_t(kHandL + o)].position, 0.052f, 12, 3),
                          kSuit, {kUpperArmL + o, kLowerArmL + o, kHandL + o}));
     parts.push_back(part(makeEllipsoid({sx * 0.295f, 0.815f, 0.0f}, {0.05f, 0.075f, 0.055f}, 12, 8), kGear,
                          {kLowerArmL + o, kHandL + o}));
-    parts.push_back(part(makeCapsule(J[std::size_t(kUpperLegL + l)].position, J[std::size_t(kLowerLegL + l)].position, 0.08f, 12, 3),
+    parts.push_back(part(makeCapsule(J[std::size_t(kUpperLegL + l)].position,
+                                     J[std::size_t(kLowerLegL + l)].position, 0.08f, 12, 3),
                          kSuit, {kHips, kUpperLegL + l, kLowerLegL + l}));
-    parts.push_back(part(makeCapsule(J[std::size_t(kLowerLegL + l)].position, {sx * 0.10f, 0.19f, 0.0f}, 0.068f, 12, 3), kSuit,
-                         {kUpperLegL + l, kLowerLegL + l, kFootL + l}));
+    parts.push_back(
+        part(makeCapsule(J[std::size_t(kLowerLegL + l)].position, {sx * 0.10f, 0.19f, 0.0f}, 0.068f, 12, 3),
+             kSuit, {kUpperLegL + l, kLowerLegL + l, kFootL + l}));
     parts.push_back(part(makeEllipsoid({sx * 0.10f, 0.08f, 0.035f}, {0.075f, 0.08f, 0.13f}, 14, 8), kGear,
                          {kLowerLegL + l, kFootL + l}));
   }

@@ -20,9 +20,15 @@ using Rotations = std::array<glm::quat, kJointCount>;
 
 // Rotations about X: "swing" turns a downward-pointing limb forwards (+Z), "lean" tips an upward
 // chain forwards.
-glm::quat swing(float a) { return glm::angleAxis(-a, glm::vec3(1, 0, 0)); }
-glm::quat lean(float a) { return glm::angleAxis(a, glm::vec3(1, 0, 0)); }
-glm::quat yaw(float a) { return glm::angleAxis(a, glm::vec3(0, 1, 0)); }
+glm::quat swing(float a) {
+  return glm::angleAxis(-a, glm::vec3(1, 0, 0));
+}
+glm::quat lean(float a) {
+  return glm::angleAxis(a, glm::vec3(1, 0, 0));
+}
+glm::quat yaw(float a) {
+  return glm::angleAxis(a, glm::vec3(0, 1, 0));
+}
 
 float smooth(float x) {
   x = std::clamp(x, 0.0f, 1.0f);
@@ -32,9 +38,11 @@ float smooth(float x) {
 // Piecewise smooth curve through (time, value) keys, flat before the first and after the last.
 float track(std::initializer_list<std::pair<float, float>> keys, float t) {
   auto it = keys.begin();
-  if (t <= it->first) return it->second;
+  if (t <= it->first)
+    return it->second;
   for (auto next = it + 1; next != keys.end(); ++it, ++next)
-    if (t <= next->first) return it->second + (next->second - it->second) * smooth((t - it->first) / (next->first - it->first));
+    if (t <= next->first)
+      return it->second + (next->second - it->second) * smooth((t - it->first) / (next->first - it->first));
   return (keys.end() - 1)->second;
 }
 
@@ -71,7 +79,8 @@ glm::vec3 gaitAnkle(int side, float phase, float duty, float speed, float period
   p -= std::floor(p);
   const float excursion = speed * duty * period;
   const float front = centre + excursion * 0.5f, back = centre - excursion * 0.5f;
-  if (p < duty) return {x, 0.11f, front - excursion * (p / duty)};
+  if (p < duty)
+    return {x, 0.11f, front - excursion * (p / duty)};
   const float s = (p - duty) / (1.0f - duty);
   const float ease = s - std::sin(kTwoPi * s) / kTwoPi; // zero velocity at lift-off and touch-down
   return {x, 0.11f + lift * std::sin(kPi * s), back + (front - back) * ease};
@@ -93,7 +102,8 @@ Frame gaitFrame(const GaitParams& g, float t) {
   f.hipsOffset.y = g.hipsDrop + g.bob * std::cos(2.0f * kTwoPi * (phase - g.bobPhase));
   for (int side = 0; side < 2; ++side) {
     const float s = swingPhase(side, phase, g.duty);
-    solveLeg(f, side, gaitAnkle(side, phase, g.duty, g.speed, g.period, g.centre, g.lift), s < 0 ? 0.0f : 0.3f * std::sin(kPi * s));
+    solveLeg(f, side, gaitAnkle(side, phase, g.duty, g.speed, g.period, g.centre, g.lift),
+             s < 0 ? 0.0f : 0.3f * std::sin(kPi * s));
   }
   // Arms swing against the legs: the left leg is in front at phase 0, so the left arm is back.
   const float c = std::cos(kTwoPi * phase);
@@ -112,7 +122,8 @@ Frame idleFrame(float t, float period) {
   Frame f;
   const float p = kTwoPi * t / period;
   f.hipsOffset.y = -0.015f + 0.006f * std::sin(2.0f * p); // breathing, knees soft
-  for (int side = 0; side < 2; ++side) solveLeg(f, side, {side == 0 ? 0.10f : -0.10f, 0.11f, 0.0f}, 0.0f);
+  for (int side = 0; side < 2; ++side)
+    solveLeg(f, side, {side == 0 ? 0.10f : -0.10f, 0.11f, 0.0f}, 0.0f);
   f.r[kChest] = lean(0.02f * std::sin(2.0f * p));
   f.r[kSpine] = yaw(0.04f * std::sin(p));
   f.r[kHead] = yaw(0.35f * std::sin(p)) * lean(0.06f * std::sin(3.0f * p)); // looks around
@@ -125,14 +136,17 @@ Frame idleFrame(float t, float period) {
 // One-shot jump: crouch, take off, tuck (held by the state machine while airborne), land, recover.
 Frame jumpFrame(float t) {
   Frame f;
-  f.hipsOffset.y = track({{0.0f, -0.015f}, {0.15f, -0.2f}, {0.3f, 0.02f}, {0.7f, 0.0f}, {0.85f, -0.18f}, {1.1f, -0.015f}}, t);
+  f.hipsOffset.y = track(
+      {{0.0f, -0.015f}, {0.15f, -0.2f}, {0.3f, 0.02f}, {0.7f, 0.0f}, {0.85f, -0.18f}, {1.1f, -0.015f}}, t);
   const float footLift = track({{0.3f, 0.0f}, {0.5f, 0.3f}, {0.6f, 0.3f}, {0.72f, 0.0f}}, t);
   const float footFwd = track({{0.3f, 0.0f}, {0.5f, 0.08f}, {0.6f, 0.08f}, {0.72f, 0.0f}}, t);
   const float toe = track({{0.15f, 0.0f}, {0.3f, -0.5f}, {0.45f, 0.0f}}, t);
   for (int side = 0; side < 2; ++side)
     solveLeg(f, side, {side == 0 ? 0.10f : -0.10f, 0.11f + footLift, footFwd}, toe);
-  const float arms = track({{0.0f, 0.05f}, {0.15f, -0.7f}, {0.32f, 2.3f}, {0.55f, 1.0f}, {0.8f, 0.4f}, {1.1f, 0.05f}}, t);
-  const float spine = track({{0.0f, 0.0f}, {0.15f, 0.35f}, {0.3f, -0.05f}, {0.5f, 0.25f}, {0.85f, 0.3f}, {1.1f, 0.0f}}, t);
+  const float arms =
+      track({{0.0f, 0.05f}, {0.15f, -0.7f}, {0.32f, 2.3f}, {0.55f, 1.0f}, {0.8f, 0.4f}, {1.1f, 0.05f}}, t);
+  const float spine =
+      track({{0.0f, 0.0f}, {0.15f, 0.35f}, {0.3f, -0.05f}, {0.5f, 0.25f}, {0.85f, 0.3f}, {1.1f, 0.0f}}, t);
   f.r[kUpperArmL] = swing(arms) * glm::angleAxis(0.1f, glm::vec3(0, 0, 1));
   f.r[kUpperArmR] = swing(arms) * glm::angleAxis(-0.1f, glm::vec3(0, 0, 1));
   f.r[kLowerArmL] = f.r[kLowerArmR] = swing(0.2f + 0.4f * std::max(0.0f, arms) / 2.3f);
@@ -142,8 +156,7 @@ Frame jumpFrame(float t) {
   return f;
 }
 
-template <class Fn>
-BakedClip bake(const char* name, float duration, bool loop, Fn frameAt) {
+template <class Fn> BakedClip bake(const char* name, float duration, bool loop, Fn frameAt) {
   BakedClip clip;
   clip.name = name;
   const int n = int(std::lround(duration * kKeysPerSecond));
@@ -153,7 +166,8 @@ BakedClip bake(const char* name, float duration, bool loop, Fn frameAt) {
     clip.times.push_back(t);
     for (int j = 0; j < kJointCount; ++j) {
       glm::quat q = glm::normalize(f.r[std::size_t(j)]);
-      if (k > 0 && glm::dot(q, clip.rotations.back()[std::size_t(j)]) < 0.0f) q = -q; // keep keys on one hemisphere
+      if (k > 0 && glm::dot(q, clip.rotations.back()[std::size_t(j)]) < 0.0f)
+        q = -q; // keep keys on one hemisphere
       f.r[std::size_t(j)] = q;
     }
     clip.rotations.push_back(f.r);

@@ -17,9 +17,9 @@ struct Writer {
   tinygltf::Model gltf;
   std::vector<unsigned char>& data() { return gltf.buffers[0].data; }
 
-  template <class T>
-  int view(const std::vector<T>& items, int target) {
-    while (data().size() % 4) data().push_back(0); // every view starts 4-byte aligned
+  template <class T> int view(const std::vector<T>& items, int target) {
+    while (data().size() % 4)
+      data().push_back(0); // every view starts 4-byte aligned
     tinygltf::BufferView v;
     v.buffer = 0;
     v.byteOffset = data().size();
@@ -65,29 +65,39 @@ void addMesh(Writer& w) {
     std::vector<glm::vec4> wgt;
     std::vector<std::uint16_t> idx;
     for (const rig::BodyPart& p : parts) {
-      if (p.material != mat) continue;
+      if (p.material != mat)
+        continue;
       const std::size_t base = pos.size();
       pos.insert(pos.end(), p.mesh.positions.begin(), p.mesh.positions.end());
       nrm.insert(nrm.end(), p.mesh.normals.begin(), p.mesh.normals.end());
-      for (const glm::uvec4& j : p.joints) jnt.emplace_back(j);
+      for (const glm::uvec4& j : p.joints)
+        jnt.emplace_back(j);
       wgt.insert(wgt.end(), p.weights.begin(), p.weights.end());
-      for (std::uint32_t i : p.mesh.indices) idx.push_back(std::uint16_t(base + i));
+      for (std::uint32_t i : p.mesh.indices)
+        idx.push_back(std::uint16_t(base + i));
     }
-    if (pos.empty()) continue;
-    if (pos.size() > 65535) throw std::runtime_error("primitive too large for 16-bit indices");
+    if (pos.empty())
+      continue;
+    if (pos.size() > 65535)
+      throw std::runtime_error("primitive too large for 16-bit indices");
     glm::vec3 lo = pos[0], hi = pos[0];
-    for (const glm::vec3& p : pos) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::vec3& p : pos)
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
     const int n = int(pos.size());
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = mat;
-    prim.attributes["POSITION"] = w.accessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n,
-                                             TINYGLTF_TARGET_ARRAY_BUFFER, {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
-    prim.attributes["NORMAL"] = w.accessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, TINYGLTF_TARGET_ARRAY_BUFFER);
-    prim.attributes["JOINTS_0"] = w.accessor(jnt, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
-    prim.attributes["WEIGHTS_0"] = w.accessor(wgt, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
-    prim.indices = w.accessor(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, int(idx.size()),
-                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    prim.attributes["POSITION"] =
+        w.accessor(pos, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, TINYGLTF_TARGET_ARRAY_BUFFER,
+                   {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
+    prim.attributes["NORMAL"] =
+        w.accessor(nrm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.attributes["JOINTS_0"] = w.accessor(jnt, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4,
+                                             n, TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.attributes["WEIGHTS_0"] =
+        w.accessor(wgt, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.indices = w.accessor(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
+                              int(idx.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     mesh.primitives.push_back(prim);
   }
   w.gltf.meshes.push_back(mesh);
@@ -102,18 +112,21 @@ void addSkeleton(Writer& w) {
   for (int j = 0; j < rig::kJointCount; ++j) {
     tinygltf::Node n;
     n.name = J[std::size_t(j)].name;
-    const glm::vec3 parent = J[std::size_t(j)].parent >= 0 ? J[std::size_t(J[std::size_t(j)].parent)].position : glm::vec3(0.0f);
+    const glm::vec3 parent =
+        J[std::size_t(j)].parent >= 0 ? J[std::size_t(J[std::size_t(j)].parent)].position : glm::vec3(0.0f);
     const glm::vec3 t = J[std::size_t(j)].position - parent;
     n.translation = {t.x, t.y, t.z};
     for (int c = 0; c < rig::kJointCount; ++c)
-      if (J[std::size_t(c)].parent == j) n.children.push_back(c);
+      if (J[std::size_t(c)].parent == j)
+        n.children.push_back(c);
     w.gltf.nodes.push_back(n);
     glm::mat4 inv(1.0f);
     inv[3] = glm::vec4(-J[std::size_t(j)].position, 1.0f); // bind pose is pure translation
     ibm.push_back(inv);
     skin.joints.push_back(j);
   }
-  skin.inverseBindMatrices = w.accessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, rig::kJointCount, 0);
+  skin.inverseBindMatrices =
+      w.accessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, rig::kJointCount, 0);
   w.gltf.skins.push_back(skin);
   // The skinned mesh node sits at the scene root with no transform, as the validator expects.
   tinygltf::Node meshNode;
@@ -147,12 +160,15 @@ void addClips(Writer& w) {
       ch.target_path = path;
       anim.channels.push_back(ch);
     };
-    channel(rig::kHips, "translation", w.accessor(c.hipsTranslation, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, keys, 0));
+    channel(rig::kHips, "translation",
+            w.accessor(c.hipsTranslation, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, keys, 0));
     for (int j = 0; j < rig::kJointCount; ++j) {
       std::vector<glm::quat> q;
-      for (const auto& r : c.rotations) q.push_back(r[std::size_t(j)]);
+      for (const auto& r : c.rotations)
+        q.push_back(r[std::size_t(j)]);
       std::vector<float> xyzw;
-      for (const glm::quat& k : q) xyzw.insert(xyzw.end(), {k.x, k.y, k.z, k.w}); // glTF order, not glm's storage
+      for (const glm::quat& k : q)
+        xyzw.insert(xyzw.end(), {k.x, k.y, k.z, k.w}); // glTF order, not glm's storage
       channel(j, "rotation", w.accessor(xyzw, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, keys, 0));
     }
     w.gltf.animations.push_back(anim);
@@ -180,10 +196,12 @@ int main(int argc, char** argv) {
     addClips(w);
     std::ostringstream out;
     tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&w.gltf, out, false, true)) throw std::runtime_error("tinygltf failed to serialise");
+    if (!writer.WriteGltfSceneToStream(&w.gltf, out, false, true))
+      throw std::runtime_error("tinygltf failed to serialise");
     const std::string bytes = out.str();
     std::ofstream file(argv[1], std::ios::binary | std::ios::trunc);
-    if (!file.write(bytes.data(), std::streamsize(bytes.size()))) throw std::runtime_error(std::string("cannot write ") + argv[1]);
+    if (!file.write(bytes.data(), std::streamsize(bytes.size())))
+      throw std::runtime_error(std::string("cannot write ") + argv[1]);
     std::printf("make_astronaut: wrote %s (%zu bytes)\n", argv[1], bytes.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_astronaut: %s\n", e.what());

@@ -13,11 +13,25 @@
 namespace terranaut::make_astronaut {
 
 enum Joint : int {
-  kHips, kSpine, kChest, kNeck, kHead,
-  kShoulderL, kUpperArmL, kLowerArmL, kHandL,
-  kShoulderR, kUpperArmR, kLowerArmR, kHandR,
-  kUpperLegL, kLowerLegL, kFootL,
-  kUpperLegR, kLowerLegR, kFootR,
+  kHips,
+  kSpine,
+  kChest,
+  kNeck,
+  kHead,
+  kShoulderL,
+  kUpperArmL,
+  kLowerArmL,
+  kHandL,
+  kShoulderR,
+  kUpperArmR,
+  kLowerArmR,
+  kHandR,
+  kUpperLegL,
+  kLowerLegL,
+  kFootL,
+  kUpperLegR,
+  kLowerLegR,
+  kFootR,
   kJointCount
 };
 
@@ -35,8 +49,8 @@ glm::vec3 boneTip(int joint);
 struct BodyPart {
   astronaut::ShapeMesh mesh;
   int material = 0;
-  std::vector<glm::uvec4> joints;  // per vertex
-  std::vector<glm::vec4> weights;  // per vertex, exact multiples of 1/1024 summing to exactly 1
+  std::vector<glm::uvec4> joints; // per vertex
+  std::vector<glm::vec4> weights; // per vertex, exact multiples of 1/1024 summing to exactly 1
 };
 
 enum MaterialId : int { kSuit, kVisor, kGear, kTrim, kMaterialCount };

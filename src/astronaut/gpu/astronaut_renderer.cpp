@@ -21,11 +21,12 @@ template <class T> gl::Buffer staticBuffer(const std::vector<T>& v, const std::s
 
 AstronautRenderer::AstronautRenderer(const Model& model, const gl::ShaderLoader& loader, std::string name)
     : name_(std::move(name)), skin_(gl::Program::compute(loader, "astronaut/skin.comp.glsl")),
-      gbuffer_(gl::Program::graphics(loader, "astronaut/astronaut.vert.glsl", "astronaut/astronaut.frag.glsl")),
+      gbuffer_(
+          gl::Program::graphics(loader, "astronaut/astronaut.vert.glsl", "astronaut/astronaut.frag.glsl")),
       shadow_(gl::Program::graphics(loader, "astronaut/astronaut.vert.glsl", "gbuffer/depth_only.frag.glsl",
                                     {"SHADOW_PASS"})),
-      layout_(makePaletteLayout(model)), vertexCount_(model.positions.size()), indexCount_(model.indices.size()),
-      vao_(name_ + ".vao"),
+      layout_(makePaletteLayout(model)), vertexCount_(model.positions.size()),
+      indexCount_(model.indices.size()), vao_(name_ + ".vao"),
       sampler_(gl::SamplerDesc{GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_NONE, GL_LEQUAL, 4.0f},
                name_ + ".sampler") {
   // Only the hierarchy is needed to pose: keep that, not the vertex arrays.
@@ -44,24 +45,27 @@ AstronautRenderer::AstronautRenderer(const Model& model, const gl::ShaderLoader&
   paletteBase_ = staticBuffer(layout_.vertexBase, name_ + ".paletteBase");
   uvs_ = staticBuffer(uvs, name_ + ".uvs");
   indices_ = staticBuffer(model.indices, name_ + ".indices");
-  palette_ = gl::Buffer(gl::BufferDesc{layout_.size * sizeof(glm::mat4), GL_DYNAMIC_STORAGE_BIT, nullptr,
-                                       name_ + ".palette"});
+  palette_ = gl::Buffer(
+      gl::BufferDesc{layout_.size * sizeof(glm::mat4), GL_DYNAMIC_STORAGE_BIT, nullptr, name_ + ".palette"});
   const std::size_t skinnedBytes = std::max<std::size_t>(vertexCount_, 1) * sizeof(SkinnedVertex);
   for (int i = 0; i < 2; ++i)
-    skinned_[i] = gl::Buffer(gl::BufferDesc{skinnedBytes, 0, nullptr, name_ + ".skinned" + std::to_string(i)});
+    skinned_[i] =
+        gl::Buffer(gl::BufferDesc{skinnedBytes, 0, nullptr, name_ + ".skinned" + std::to_string(i)});
   glVertexArrayElementBuffer(vao_.id(), indices_.id());
 
   white_ = gl::Texture({GL_TEXTURE_2D, GL_SRGB8_ALPHA8, 1, 1, 1, 1}, name_ + ".white");
   const std::uint8_t white[4] = {255, 255, 255, 255};
   white_.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, white);
   for (const Texture& t : model.textures) {
-    const bool ok = t.width > 0 && t.height > 0 && t.rgba.size() == std::size_t(t.width) * std::size_t(t.height) * 4;
+    const bool ok =
+        t.width > 0 && t.height > 0 && t.rgba.size() == std::size_t(t.width) * std::size_t(t.height) * 4;
     if (!ok) {
       textures_.emplace_back(); // drawn white
       continue;
     }
-    gl::Texture tex({GL_TEXTURE_2D, GL_SRGB8_ALPHA8, t.width, t.height, 1, gl::fullMipCount(t.width, t.height)},
-                    name_ + ".tex." + t.name);
+    gl::Texture tex(
+        {GL_TEXTURE_2D, GL_SRGB8_ALPHA8, t.width, t.height, 1, gl::fullMipCount(t.width, t.height)},
+        name_ + ".tex." + t.name);
     // glTF uv (0,0) is the image's first (top) row, which is also GL's first row: no flip.
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     tex.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
@@ -102,15 +106,18 @@ void AstronautRenderer::setPalette(std::span<const glm::mat4> palette, const glm
   }
   skinnedThisPose_ = false;
   const std::size_t n = std::min<std::size_t>(palette.size(), layout_.size);
-  if (n > 0) palette_.upload(palette.data(), n * sizeof(glm::mat4));
+  if (n > 0)
+    palette_.upload(palette.data(), n * sizeof(glm::mat4));
   modelMatrix_ = modelMatrix;
 }
 
 void AstronautRenderer::skinNow() {
   // Skinning the same pose twice means nothing moved: the previous frame is this one.
-  if (skinnedThisPose_) prevValid_ = false;
+  if (skinnedThisPose_)
+    prevValid_ = false;
   skinnedThisPose_ = true;
-  if (vertexCount_ == 0) return;
+  if (vertexCount_ == 0)
+    return;
   skin_.use();
   glUniformMatrix4fv(skin_.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(modelMatrix_));
   glUniform1ui(skin_.uniform("uVertexCount"), static_cast<GLuint>(vertexCount_));
@@ -171,7 +178,9 @@ void AstronautRenderer::drawGBuffer(GLuint /*viewUbo: bound at binding 0 by the 
   glBindVertexArray(GLuint(prevVao));
 }
 
-void AstronautRenderer::setOpacity(float opacity) { opacity_ = std::clamp(opacity, 0.0f, 1.0f); }
+void AstronautRenderer::setOpacity(float opacity) {
+  opacity_ = std::clamp(opacity, 0.0f, 1.0f);
+}
 
 void AstronautRenderer::drawShadow(const glm::mat4& lightViewProj, int /*cascade*/) {
   GLint prevVao = 0;
@@ -188,7 +197,8 @@ void AstronautRenderer::drawShadow(const glm::mat4& lightViewProj, int /*cascade
 
 std::vector<SkinnedVertex> AstronautRenderer::readSkinned(bool previousFrame) const {
   std::vector<SkinnedVertex> v(vertexCount_);
-  if (!v.empty()) (previousFrame ? previous() : current()).read(v.data(), v.size() * sizeof(SkinnedVertex));
+  if (!v.empty())
+    (previousFrame ? previous() : current()).read(v.data(), v.size() * sizeof(SkinnedVertex));
   return v;
 }
 

@@ -5,7 +5,8 @@
 
 namespace terranaut::astronaut::gpu {
 
-GroundDisc::GroundDisc(const gl::ShaderLoader& loader, glm::vec3 center, float radius, glm::vec3 albedo, int segments)
+GroundDisc::GroundDisc(const gl::ShaderLoader& loader, glm::vec3 center, float radius, glm::vec3 albedo,
+                       int segments)
     : gbuffer_(gl::Program::graphics(loader, "astronaut/ground.vert.glsl", "gbuffer/sphere.frag.glsl")),
       shadow_(gl::Program::graphics(loader, "astronaut/ground.vert.glsl", "gbuffer/depth_only.frag.glsl",
                                     {"SHADOW_PASS"})),

@@ -8,8 +8,8 @@ namespace terranaut::astronaut::gpu {
 
 class GroundDisc final : public passes::GeometryDrawer {
 public:
-  GroundDisc(const gl::ShaderLoader& loader, glm::vec3 center, float radius, glm::vec3 albedo = glm::vec3(0.42f),
-             int segments = 96);
+  GroundDisc(const gl::ShaderLoader& loader, glm::vec3 center, float radius,
+             glm::vec3 albedo = glm::vec3(0.42f), int segments = 96);
   const char* name() const override { return "GroundDisc"; }
   void drawGBuffer(GLuint viewUbo) override;
   void drawShadow(const glm::mat4& lightViewProj, int cascade) override;

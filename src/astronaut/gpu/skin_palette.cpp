@@ -16,7 +16,8 @@ PaletteLayout makePaletteLayout(const Model& model) {
   std::vector<char> meshDone(model.meshes.size(), 0);
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const Node& node = model.nodes[n];
-    if (node.mesh < 0 || std::size_t(node.mesh) >= model.meshes.size() || meshDone[std::size_t(node.mesh)]) continue;
+    if (node.mesh < 0 || std::size_t(node.mesh) >= model.meshes.size() || meshDone[std::size_t(node.mesh)])
+      continue;
     meshDone[std::size_t(node.mesh)] = 1;
     int rigidSlot = -1;
     for (const Primitive& p : model.meshes[std::size_t(node.mesh)].primitives) {
@@ -38,7 +39,8 @@ PaletteLayout makePaletteLayout(const Model& model) {
         }
         base = L.slots[std::size_t(rigidSlot)].base;
       }
-      for (std::size_t v = p.firstVertex; v < std::size_t(p.firstVertex) + p.vertexCount && v < vertexCount; ++v) {
+      for (std::size_t v = p.firstVertex; v < std::size_t(p.firstVertex) + p.vertexCount && v < vertexCount;
+           ++v) {
         L.vertexBase[v] = base;
         if (skinned) {
           // The CPU reference ignores joints past the skin; zero their weight so no run bleeds into the next.
@@ -46,7 +48,8 @@ PaletteLayout makePaletteLayout(const Model& model) {
           L.joints[v] = model.joints[v];
           L.weights[v] = model.weights[v];
           for (int i = 0; i < 4; ++i)
-            if (L.joints[v][i] >= jointCount) L.weights[v][i] = 0.0f, L.joints[v][i] = 0;
+            if (L.joints[v][i] >= jointCount)
+              L.weights[v][i] = 0.0f, L.joints[v][i] = 0;
         }
       }
     }
@@ -54,18 +57,22 @@ PaletteLayout makePaletteLayout(const Model& model) {
   return L;
 }
 
-void buildPalette(const Model& model, const PaletteLayout& layout, const Pose& pose, std::vector<glm::mat4>& out,
-                  std::vector<glm::mat4>& globals) {
+void buildPalette(const Model& model, const PaletteLayout& layout, const Pose& pose,
+                  std::vector<glm::mat4>& out, std::vector<glm::mat4>& globals) {
   out.assign(layout.size, glm::mat4(1.0f));
   evaluateGlobals(model, pose, globals);
   std::vector<glm::mat4> mats;
   for (const PaletteSlot& s : layout.slots) {
     switch (s.kind) {
-    case PaletteSlot::Kind::Identity: break;
-    case PaletteSlot::Kind::NodeGlobal: out[s.base] = globals[std::size_t(s.index)]; break;
+    case PaletteSlot::Kind::Identity:
+      break;
+    case PaletteSlot::Kind::NodeGlobal:
+      out[s.base] = globals[std::size_t(s.index)];
+      break;
     case PaletteSlot::Kind::Skin:
       skinMatrices(model, s.index, globals, mats);
-      for (std::size_t j = 0; j < mats.size(); ++j) out[s.base + j] = mats[j];
+      for (std::size_t j = 0; j < mats.size(); ++j)
+        out[s.base + j] = mats[j];
       break;
     }
   }

@@ -1,6 +1,7 @@
 // gltf_corpus_sanitized driver (built with ASan+UBSan): loads every file of the broken corpus and
 // expects a clean LoadError naming it; loads each good model, samples and skins its clips.
-// Usage: gltf_corpus_sanitized CORPUS_DIR GOOD_MODEL... (kept in corpus/ so test_astronaut does not glob its main)
+// Usage: gltf_corpus_sanitized CORPUS_DIR GOOD_MODEL... (kept in corpus/ so test_astronaut does not glob its
+// main)
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
       expected[line.substr(0, line.find('\t'))] = line.substr(line.find('\t') + 1);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(argv[1]))
-    if (e.path().extension() == ".gltf" || e.path().extension() == ".glb") files.push_back(e.path());
+    if (e.path().extension() == ".gltf" || e.path().extension() == ".glb")
+      files.push_back(e.path());
   std::sort(files.begin(), files.end());
   files.push_back(fs::path(argv[1]) / "missing_file.glb");
   expected["missing_file.glb"] = "file not found";
@@ -39,7 +41,8 @@ int main(int argc, char** argv) {
     } catch (const LoadError& e) {
       const std::string msg = e.what();
       const std::string want = expected.count(f.filename().string()) ? expected[f.filename().string()] : "";
-      const bool ok = msg.rfind(f.string() + ": ", 0) == 0 && !want.empty() && msg.find(want) != std::string::npos;
+      const bool ok =
+          msg.rfind(f.string() + ": ", 0) == 0 && !want.empty() && msg.find(want) != std::string::npos;
       std::printf("%s %s\n", ok ? "ok  " : "FAIL", msg.c_str());
       failures += ok ? 0 : 1;
     }
@@ -54,7 +57,8 @@ int main(int argc, char** argv) {
           const SkinnedMesh sk = skinModel(m, p);
           samples += sk.positions.size() ? 1 : 0;
         }
-      std::printf("ok   %s: %zu vertices, %zu clips, %zu poses skinned\n", argv[i], m.positions.size(), m.clips.size(), samples);
+      std::printf("ok   %s: %zu vertices, %zu clips, %zu poses skinned\n", argv[i], m.positions.size(),
+                  m.clips.size(), samples);
     } catch (const LoadError& e) {
       std::printf("FAIL %s\n", e.what());
       ++failures;
