@@ -19,6 +19,12 @@ AstronautProxy astronautProxy(glm::vec3 foot, glm::vec3 up) {
   return p;
 }
 
+float distanceToProxy(glm::vec3 point, const AstronautProxy& c) {
+  const glm::vec3 ab = c.b - c.a;
+  const float t = std::clamp(glm::dot(point - c.a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
+  return glm::length(point - (c.a + ab * t)) - c.radius;
+}
+
 namespace {
 
 // Ray (origin o, unit dir d) against the capsule, as the union of spheres spaced at most half a

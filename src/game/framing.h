@@ -21,6 +21,10 @@ struct AstronautProxy {
 };
 AstronautProxy astronautProxy(glm::vec3 foot, glm::vec3 up);
 
+// Distance from `point` to the proxy's surface (negative inside): a brush of radius r centred at the
+// aim hit overlaps the astronaut exactly when this is below r.
+float distanceToProxy(glm::vec3 point, const AstronautProxy& proxy);
+
 struct ViewRays {
   glm::vec3 position{0.0f}, forward{0.0f, 0.0f, -1.0f}, right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f};
   float fovY = 1.04719755f;

@@ -1,6 +1,8 @@
 // Simulation step: maps the controls onto controller, camera, brush, sun gate and exposure state.
 #include "game/game_state.h"
 
+#include "game/framing.h"
+
 #include <GLFW/glfw3.h>
 
 #include <cmath>
@@ -35,25 +37,42 @@ Simulation::Simulation(const SimOptions& options, planet::PlanetDensity&& densit
 
 void Simulation::respawn() {
   SpawnPoint spawn = findSpawn(density_);
-  // The first facing whose crosshair meets the ground within brush reach (issue 16: the first click
-  // must sculpt), trying the default and then turns of 45 degrees to either side.
+  // The first facing and pitch whose crosshair meets open ground ahead, the brush gizmo clear of the
+  // astronaut (issue 16: the first click must sculpt, and the default radius-3 gizmo used to enclose
+  // the figure at pitch 0.5). Facings: the default, then turns of 45 degrees to either side; pitches
+  // low first (more horizon). Failing that, the first facing whose crosshair meets any ground.
   const glm::vec3 up = glm::normalize(spawn.up);
-  for (int k = 0; k < 8; ++k) {
+  auto place = [&](int k, float pitch) {
     const float turn = (k % 2 == 1 ? 1.0f : -1.0f) * static_cast<float>((k + 1) / 2) * 0.785398163f;
     controller_.placeAt(density_, spawn.up,
                         rotateAbout(transportTangent(kSpawnHeadingHint, up, {0, 1, 0}), up, turn));
     const ControllerState& s = controller_.state();
     camera_.reset(s.up, s.heading);
+    camera_.setYawPitch(0.0f, pitch);
     camera_.update(density_, s.position, s.up, 0.0f);
-    if (density_.raycast(camera_.position(), camera_.forward(), kBrushMaxDistance))
-      break;
-    if (k == 7) { // nowhere: keep the default facing
-      controller_.placeAt(density_, spawn.up, kSpawnHeadingHint);
-      camera_.reset(controller_.state().up, controller_.state().heading);
-      camera_.update(density_, controller_.state().position, controller_.state().up, 0.0f);
+    return density_.raycast(camera_.position(), camera_.forward(), kBrushMaxDistance);
+  };
+  for (int k = 0; k < 8; ++k)
+    for (float pitch : kSpawnPitches)
+      if (auto hit = place(k, pitch);
+          hit && spawnAimClear(hit->position, controller_.state(), brush_.radius())) {
+        refreshSun();
+        return;
+      }
+  for (int k = 0; k < 8; ++k)
+    if (place(k, kCamDefaultPitch)) {
+      refreshSun();
+      return;
     }
-  }
+  place(0, kCamDefaultPitch); // nowhere: keep the default facing
   refreshSun();
+}
+
+bool spawnAimClear(glm::vec3 hit, const ControllerState& s, float brushRadius) {
+  const glm::vec3 toHit = hit - s.position;
+  const float ahead = glm::dot(toHit, s.heading);
+  return distanceToProxy(hit, astronautProxy(s.position, s.up)) >= brushRadius + kSpawnGizmoMargin &&
+         ahead > 0.0f && glm::length(toHit) <= kSpawnAimMaxDistance;
 }
 
 void Simulation::regenerate() {

@@ -21,6 +21,15 @@ inline constexpr float kFixedExposure = 1.5f;
 
 enum class ExposureMode { Auto, Fixed };
 
+// Spawn framing (issue 16): the camera pitches tried at the spawn, lowest first (more horizon; the
+// default 0.5 put the crosshair ~3 units ahead, inside the radius-3 gizmo's reach of the figure), and
+// what the aim hit must satisfy: ahead of the astronaut, the brush sphere at least kSpawnGizmoMargin
+// clear of its capsule, and no farther than kSpawnAimMaxDistance from its feet.
+inline constexpr float kSpawnPitches[] = {0.3f, 0.38f, 0.24f, 0.46f, 0.56f, 0.66f, 0.76f};
+inline constexpr float kSpawnGizmoMargin = 0.5f;
+inline constexpr float kSpawnAimMaxDistance = 14.0f;
+bool spawnAimClear(glm::vec3 hit, const ControllerState& s, float brushRadius);
+
 struct SimOptions {
   int grid = 64; // density samples per axis
   std::uint64_t seed = 1;

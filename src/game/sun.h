@@ -6,7 +6,7 @@
 
 namespace terranaut::game {
 
-inline constexpr float kSunTilt = 0.45f;           // rad off the local zenith
+inline constexpr float kSunTilt = 0.8f;            // rad off the local zenith (issue 16: was 0.45)
 inline constexpr float kTangentDegenerate = 1e-3f; // |worldX projected| below this: use world Z
 inline constexpr float kIblBakeAngle = 0.02f;      // rad the toward-sun may move before a re-bake
 

@@ -12,6 +12,14 @@ GtaoSettings GtaoSettings::forQuality(int quality) {
   constexpr int kSteps[] = {4, 4, 8, 12};
   s.slices = kSlices[q];
   s.steps = kSteps[q];
+  // The game's scale (issue 16): terrain cells are ~1 unit and its creases and hollows several units
+  // wide, the astronaut 1.8 tall; at radius 1.5 and 10% of the screen the AO view was nearly white.
+  // A 5-unit radius reaches across a crease and round the feet; the power darkens it enough to read
+  // under the sun (the AO only scales the IBL ambient).
+  s.radius = 5.0f;
+  s.falloff = 0.5f;
+  s.maxRadiusFraction = 0.25f;
+  s.power = 2.2f;
   return s;
 }
 

@@ -15,6 +15,8 @@ QualitySettings qualitySettings(Quality q) {
     s.shadowCascades = 2;
     s.shadowPcfSide = 2;
     s.shadowResolutionCap = 1024;
+    // GTAO stays off: even at 1 direction x 4 steps its three passes cost ~9 ms of a 200 ms loaded
+    // llvmpipe frame at 640x360 (issue 16 measure), several times the 1 ms low can spare.
     s.gtao = false;
     s.bloom.maxLevels = 3;
     // A sixteenth of the pixels affords more steps than half res did: 8 steps streaked visibly.

@@ -1,10 +1,12 @@
 // Simulation on a generated planet: spawn, exposure and regenerate keys, dump-state fields, determinism.
+#include "game/framing.h"
 #include "game/game_state.h"
 #include "game_test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -39,6 +41,29 @@ TEST(Simulation, SpawnOnGeneratedPlanetIsSunwardDryHighGround) {
     ASSERT_FALSE(radii.empty());
     EXPECT_GT(glm::length(s.position), radii[radii.size() * 3 / 4]) << "seed " << seed;
   }
+}
+
+// Issue 16: the first view's crosshair lands on open ground ahead, and the default radius-3 add gizmo
+// there is clear of the astronaut (at pitch 0.5 it enclosed the figure on every seed).
+TEST(Simulation, SpawnAimIsAheadWithTheGizmoClearOfTheAstronaut) {
+  float minGap = 1e9f;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SimOptions o;
+    o.seed = seed;
+    o.scriptDriven = true;
+    Simulation sim(o);
+    for (int f = 0; f < 30; ++f) // half a second idle: the camera settles
+      sim.step(platform::InputState{});
+    const ControllerState& s = sim.controller().state();
+    const BrushHit& hit = sim.brushHit();
+    ASSERT_TRUE(hit.valid) << "seed " << seed;
+    const float gap = distanceToProxy(hit.position, astronautProxy(s.position, s.up)) - sim.brush().radius();
+    EXPECT_GE(gap, kSpawnGizmoMargin - 0.05f) << "seed " << seed;
+    EXPECT_GT(glm::dot(hit.position - s.position, s.heading), 0.0f) << "seed " << seed << ": not ahead";
+    EXPECT_LE(glm::length(hit.position - s.position), kSpawnAimMaxDistance + 0.5f) << "seed " << seed;
+    minGap = std::min(minGap, gap);
+  }
+  std::printf("spawn gizmo clearance, min over seeds 1-20: %.2f\n", minGap);
 }
 
 TEST(Simulation, ExposureToggleAndNoExpFlag) {

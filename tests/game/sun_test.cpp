@@ -33,7 +33,7 @@ TEST(Sun, TiltIsConstantEverywhereIncludingWorldXPoles) {
     ASSERT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z))
         << up.x << " " << up.y << " " << up.z;
     EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
-    EXPECT_NEAR(angleD(t, up), 0.45, 0.01) << up.x << " " << up.y << " " << up.z;
+    EXPECT_NEAR(angleD(t, up), 0.8, 0.01) << up.x << " " << up.y << " " << up.z;
     EXPECT_EQ(sunLightDirection(up), -t);
   }
   // Southern hemisphere: still overhead locally although below the world horizon.
@@ -102,7 +102,8 @@ TEST(IblBakeGate, ScriptedWalkBakeCountMatchesIndependentRecount) {
     glm::dvec3 tx = glm::dvec3(1, 0, 0) - up.x * up;
     if (glm::length(tx) < 1e-3)
       tx = glm::dvec3(0, 0, 1) - up.z * up;
-    glm::dvec3 ts = glm::normalize(up * std::cos(0.45) + glm::normalize(tx) * std::sin(0.45));
+    glm::dvec3 ts =
+        glm::normalize(up * std::cos(double{kSunTilt}) + glm::normalize(tx) * std::sin(double{kSunTilt}));
     bool bake = count == 0 || angleD(ts, last) > 0.02;
     if (bake) {
       last = ts;

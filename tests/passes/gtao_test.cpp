@@ -123,6 +123,20 @@ TEST(Gtao, FlatPlaneIsUnoccluded) {
   EXPECT_NO_GL_ERRORS();
 }
 
+// The presets' game-scale settings (5-unit radius, power 2.2, issue 16) must not grey open ground:
+// the darkening they add belongs to creases and feet only (tests/game/first_view_test.cpp).
+TEST(Gtao, FlatPlaneStaysOpenAtThePresetSettings) {
+  REQUIRE_GL();
+  for (int q : {1, 2, 3}) {
+    const AoResult r = runGtao({0, 2, 4}, {0, 0, 1}, std::nullopt, 0.0f, passes::GtaoSettings::forQuality(q));
+    double sum = 0.0;
+    for (int i = 0; i < kW * kH; ++i)
+      sum += r.ao[i];
+    EXPECT_GT(sum / (kW * kH), 0.95) << "quality " << q;
+  }
+  EXPECT_NO_GL_ERRORS();
+}
+
 TEST(Gtao, CreaseIsOccludedNearTheCornerOnly) {
   REQUIRE_GL();
   constexpr float kWallZ = -2.0f;

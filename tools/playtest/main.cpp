@@ -138,6 +138,9 @@ int checkSeed(const nlohmann::json& seed, bool camera, double minHeadDistance, s
     fail("spawn aim hits terrain in " +
          std::to_string(seed["sessions"]["spawn"]["aim_hit_fraction"].get<double>()) +
          " of the frames (want 1)");
+  if (seed["spawn"]["gizmo_clearance"].get<double>() < 0.0)
+    fail("spawn brush gizmo overlaps the astronaut (clearance " +
+         std::to_string(seed["spawn"]["gizmo_clearance"].get<double>()) + ")");
   if (!seed["spawn"]["camera_below_cloud_base"].get<bool>())
     fail("spawn camera not below the cloud base");
   return fails;
@@ -187,19 +190,22 @@ int main(int argc, char** argv) {
         stats.add(playtest::measure(sim, in, prev, a.fade));
       }
       sj["sessions"][s.name] = stats.json();
+      if (s.name == "spawn")
+        sj["spawn"].update(playtest::spawnGizmoFigures(sim));
     }
     if (a.check)
       fails += checkSeed(sj, a.checkCamera, a.minHeadDistance, report);
     out["seeds"].push_back(sj);
   }
   // The goal table: worst case over the seeds.
-  double worstStuck = 0.0, minSpawnAim = 1.0, minDist = 1e9;
+  double worstStuck = 0.0, minSpawnAim = 1.0, minDist = 1e9, minGizmo = 1e9;
   int coverageFrames = 0;
   for (const auto& sj : out["seeds"]) {
     for (const char* n : {"walk", "run"})
       if (sj["sessions"].contains(n))
         worstStuck = std::max(worstStuck, sj["sessions"][n]["stuck_s"].get<double>());
     minSpawnAim = std::min(minSpawnAim, sj["sessions"]["spawn"]["aim_hit_fraction"].get<double>());
+    minGizmo = std::min(minGizmo, sj["spawn"]["gizmo_clearance"].get<double>());
     for (const auto& [name, s] : sj["sessions"].items()) {
       coverageFrames += s["coverage_frames_over_30"].get<int>();
       minDist = std::min(minDist, s["camera_min_head_distance"].get<double>());
@@ -208,7 +214,8 @@ int main(int argc, char** argv) {
   out["goal"] = {{"worst_stuck_s_per_60s", worstStuck},
                  {"min_spawn_aim_hit_fraction", minSpawnAim},
                  {"coverage_frames_over_30", coverageFrames},
-                 {"min_camera_head_distance", minDist}};
+                 {"min_camera_head_distance", minDist},
+                 {"min_spawn_gizmo_clearance", minGizmo}};
   if (!a.sheet.empty()) {
     nlohmann::json layout;
     if (!playtest::renderSheet(a.sheetOptions, layout, err)) {

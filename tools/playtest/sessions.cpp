@@ -152,6 +152,16 @@ FrameSample measure(const game::Simulation& sim, const InputState& input, glm::v
   return s;
 }
 
+nlohmann::json spawnGizmoFigures(const game::Simulation& sim) {
+  const auto& st = sim.controller().state();
+  const game::BrushHit& hit = sim.brushHit();
+  if (!hit.valid)
+    return {{"gizmo_clearance", -1e3}, {"aim_from_feet", 0.0}};
+  const float gap =
+      game::distanceToProxy(hit.position, game::astronautProxy(st.position, st.up)) - sim.brush().radius();
+  return {{"gizmo_clearance", gap}, {"aim_from_feet", glm::length(hit.position - st.position)}};
+}
+
 void SessionStats::add(const FrameSample& s) {
   ++frames;
   if (s.moveHeld) {

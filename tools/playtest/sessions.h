@@ -37,6 +37,11 @@ struct FrameSample {
 FrameSample measure(const game::Simulation& sim, const platform::InputState& input, glm::vec3 prevFoot,
                     bool useFade);
 
+// The brush gizmo at the aim hit against the astronaut (issue 16): "gizmo_clearance" = gap between the
+// brush sphere and the capsule proxy (negative = they overlap; -1e3 when the aim hits nothing) and
+// "aim_from_feet" = hit distance from the feet.
+nlohmann::json spawnGizmoFigures(const game::Simulation& sim);
+
 struct SessionStats {
   double stuckSeconds = 0.0;  // move key held, tangent speed < 10% of walk speed
   double movingSeconds = 0.0; // move key held
