@@ -66,3 +66,12 @@ add_test(NAME smoke_scenes_egl
          COMMAND ${CMAKE_SOURCE_DIR}/tools/smoke-scenes --backends egl --bin $<TARGET_FILE:terranaut>
                  --imgdiff $<TARGET_FILE:imgdiff>)
 set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools)
+
+# Binding slots are named (glsl/lib/slots.glsl + src/passes/slots.h): no literal unit in src/passes/
+# or a pass shader; the fixture proves the check can fail.
+add_test(NAME check_slots COMMAND ${CMAKE_SOURCE_DIR}/tools/check-slots.sh)
+add_test(NAME check_slots_finds_literals
+         COMMAND ${CMAKE_SOURCE_DIR}/tools/check-slots.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/check_slots)
+set_tests_properties(check_slots PROPERTIES LABELS passes)
+set_tests_properties(check_slots_finds_literals PROPERTIES LABELS passes
+  PASS_REGULAR_EXPRESSION "literal_unit.cpp:2:.*literal.comp.glsl:2:")

@@ -1,16 +1,12 @@
-// Cloud parameter block and texture units shared by the march, the shadow map and the deferred
-// lighting's cloud-shadow lookup. Mirror: src/passes/cloud_layout.h (static_asserts on offsets).
+// Cloud parameter block shared by the march, the shadow map and the deferred lighting's cloud-shadow
+// lookup. Mirror: src/passes/cloud_layout.h (static_asserts on offsets); its slots and the cloud
+// texture units are named in lib/slots.glsl.
 #ifndef CLOUDS_CLOUD_LAYOUT_GLSL
 #define CLOUDS_CLOUD_LAYOUT_GLSL
 
-#define CLOUD_UBO_BINDING 3
-#define CLOUD_DEPTH_UNIT 3
-#define CLOUD_BASE_NOISE_UNIT 4
-#define CLOUD_DETAIL_NOISE_UNIT 5
-#define CLOUD_OVERLAY_UNIT 6
-#define CLOUD_SHADOW_UNIT 9 // the lighting's units 0..8 are the G-buffer, AO, shadows and IBL
+#include "lib/slots.glsl"
 
-layout(std140, binding = CLOUD_UBO_BINDING) uniform CloudBlock {
+layout(std140, binding = CLOUD_BLOCK) uniform CloudBlock {
   mat4 cNoiseFrame; // upper 3x3: world -> wind-advected noise frame (clouds_shell.h: cloudNoiseFrame)
   vec4 cShell;      // inner radius, outer radius, coverage, extinction per unit at density 1
   vec4 cNoise;      // base frequency (1/tile), detail frequency, detail erosion, light march length (thicknesses)

@@ -5,10 +5,12 @@
 // depth. A texel whose ray stopped farther than this pixel may hold cloud in front of nothing here,
 // so it gets no weight: clouds never bleed over near geometry. A nearer one stopped early (less
 // cloud, never wrong cloud) and is the fallback when nothing matches.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "clouds/cloud_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform image2D uHdr;
-layout(binding = CLOUD_DEPTH_UNIT) uniform sampler2D uDepth;
+layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 layout(binding = CLOUD_OVERLAY_UNIT) uniform sampler2D uOverlay;
 
 // d: this pixel's depth, t: the texel's ray depth (reverse-Z: larger is nearer, 0 = background).
@@ -19,9 +21,7 @@ float depthWeight(float d, float t) {
 }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uHdr);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uHdr);
   vec4 cloud;
   if (cSteps.z == 1) { // overlay stride: 1 = same resolution, 2 = half, 4 = quarter
     cloud = texelFetch(uOverlay, p, 0);

@@ -6,6 +6,7 @@
 // Sun light at each sample comes through the atmosphere's transmittance LUT (reddened where it
 // grazes); the cloud is then seen through the air between it and the camera (aerial perspective from
 // the same LUTs), so distant clouds melt into the horizon sky instead of standing as a grey wall.
+#include "lib/slots.glsl"
 #include "lib/noise.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/atmosphere.glsl"
@@ -15,8 +16,8 @@
 #define LIGHT_TAPS 2
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image2D uOverlay;
-layout(binding = CLOUD_DEPTH_UNIT) uniform sampler2D uDepth;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOverlay;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 float hg(float c, float g) {
   float d = 1.0 + g * g - 2.0 * g * c;
@@ -37,7 +38,7 @@ float multiScatter(float od, float c) {
 // Optical depth toward the sun from p: LIGHT_TAPS taps, clipped to the shell (outside it the density
 // is zero), infinite when the planet is in the way.
 float lightOpticalDepth(vec3 p, vec3 sun, float planetRadius) {
-  vec2 g = cloudSphereRange(p, sun, planetRadius);
+  vec2 g = raySphereRange(p, sun, planetRadius);
   if (g.x <= g.y && g.x > 0.0) return 1e4;
   float len = cNoise.w * (cShell.y - cShell.x);
   float ds = len / float(LIGHT_TAPS);
@@ -81,7 +82,7 @@ void main() {
   float planetRadius = uCameraPos.w;
   // A background pixel whose ray meets the planet sphere looks at ground the depth buffer lacks
   // (tests, holes): stop there rather than integrate the far side of the shell.
-  vec2 g = cloudSphereRange(cam, dir, planetRadius);
+  vec2 g = raySphereRange(cam, dir, planetRadius);
   if (g.x <= g.y && g.x > 0.0) tEnd = min(tEnd, g.x);
   vec2 range = shellRange(cam, dir, cShell.x, cShell.y);
   range.y = min(range.y, tEnd);

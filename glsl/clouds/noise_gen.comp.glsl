@@ -3,9 +3,10 @@
 // 2016 layout). BASE: r = Perlin-Worley, gba = Worley fBm at rising frequencies.
 // DETAIL: rgb = Worley fBm at rising frequencies (the erosion noise). Every lattice wraps at the
 // texture size, so the field tiles seamlessly under GL_REPEAT.
+#include "lib/slots.glsl"
 #include "lib/noise.glsl"
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
-layout(binding = 0, rgba8) uniform writeonly image3D uNoise;
+layout(binding = OUT_IMAGE, rgba8) uniform writeonly image3D uNoise;
 
 // Inverted Worley (1 at feature points, 0 far away) with `cells` cells per tile.
 float worley(vec3 uvw, int cells, uint seed) {

@@ -5,22 +5,22 @@
 // one) and stores a Beer shadow map texel (Frostbite 2016, Hillaire): the height along the sun
 // direction where cloud starts, the mean extinction over the cloudy part and its total optical
 // depth, so points inside the shell get partial shadow (glsl/clouds/shadow_sample.glsl).
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "clouds/shell.glsl"
 #include "clouds/density.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image2D uShadowMap;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uShadowMap;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uShadowMap);
-  if (any(greaterThanEqual(p, size))) return;
-  vec2 uv = (vec2(p) + 0.5) / vec2(size) - 0.5; // [-0.5, 0.5]: texel centres
+  COMPUTE_TEXEL(p, size, uShadowMap);
+  vec2 uv = texelUv(p, size) - 0.5; // [-0.5, 0.5]: texel centres
   float extent = 0.5 / cShadowU.w;              // half side of the square, world units
   vec3 sun = cShadowS.xyz;
   vec3 ro = (cShadowU.xyz * uv.x + cShadowV.xyz * uv.y) * (2.0 * extent) + sun * cShadowS.w;
   vec3 rd = -sun;
-  vec2 outer = cloudSphereRange(ro, rd, cShell.y);
-  vec2 inner = cloudSphereRange(ro, rd, cShell.x);
+  vec2 outer = raySphereRange(ro, rd, cShell.y);
+  vec2 inner = raySphereRange(ro, rd, cShell.x);
   // Cloudless texels keep their front high (the map plane / the shell entry) with zero extinction,
   // so bilinear filtering at a cloud's edge halves the optical depth instead of dropping the front.
   if (outer.x > outer.y) {

@@ -2,24 +2,15 @@
 // Mirror: src/passes/clouds_shell.{h,cpp} (shellRange, cloudStepCount); keep the two in step.
 #ifndef CLOUDS_SHELL_GLSL
 #define CLOUDS_SHELL_GLSL
-
-// Entry/exit of a sphere at the origin; x > y when missed.
-vec2 cloudSphereRange(vec3 ro, vec3 rd, float r) {
-  float b = dot(ro, rd);
-  float c = dot(ro, ro) - r * r;
-  float disc = b * b - c;
-  if (disc < 0.0) return vec2(1.0, -1.0);
-  float q = sqrt(disc);
-  return vec2(-b - q, -b + q);
-}
+#include "lib/ray_sphere.glsl"
 
 // [t0, t1] of the first stretch of the ray inside rInner <= |p| <= rOuter; t1 <= t0 when missed.
 // Below the shell: inner exit -> outer exit. Inside: 0 -> first of inner-ahead / outer exit.
 // Above: outer entry -> first boundary after it.
 vec2 shellRange(vec3 ro, vec3 rd, float rInner, float rOuter) {
   float r = length(ro);
-  vec2 inner = cloudSphereRange(ro, rd, rInner);
-  vec2 outer = cloudSphereRange(ro, rd, rOuter);
+  vec2 inner = raySphereRange(ro, rd, rInner);
+  vec2 outer = raySphereRange(ro, rd, rOuter);
   bool innerAhead = inner.x <= inner.y && inner.x > 0.0;
   if (r < rInner) return vec2(inner.y, outer.y);
   if (r <= rOuter) return vec2(0.0, innerAhead ? min(inner.x, outer.y) : outer.y);

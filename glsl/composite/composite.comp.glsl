@@ -1,13 +1,14 @@
 #version 450 core
 // Composite: exposure x HDR -> ACES fitted -> sRGB -> RGBA8 output image. The HDR may be at a lower
 // render scale than the output (RendererOptions::renderScale): then it is upsampled bilinearly.
+#include "lib/slots.glsl"
 #include "lib/color.glsl"
 #include "composite/tonemap.glsl"
 #include "exposure/exposure_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uHdr;
-layout(std430, binding = 0) readonly buffer Exposure { ExposureState state; };
-layout(binding = 0, rgba8) uniform writeonly image2D uOut;
+layout(binding = HDR_UNIT) uniform sampler2D uHdr;
+layout(std430, binding = EXPOSURE_STATE_BUFFER) readonly buffer Exposure { ExposureState state; };
+layout(binding = OUT_IMAGE, rgba8) uniform writeonly image2D uOut;
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -1,19 +1,20 @@
 #version 450 core
 // Debug views (--view): replaces the composite, showing one intermediate as an sRGB image.
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/color.glsl"
 #include "lib/octahedral.glsl"
 #include "shadow/cascades.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uAlbedo;
-layout(binding = 1) uniform sampler2D uNormal;
-layout(binding = 2) uniform sampler2D uDepth;
-layout(binding = 3) uniform sampler2D uMotion;
-layout(binding = 4) uniform sampler2D uAo;
-layout(binding = 5) uniform sampler2DArrayShadow uShadow;
-layout(binding = 6) uniform sampler2D uHdr;
-layout(binding = 7) uniform sampler2D uSky;
-layout(binding = 0, rgba8) uniform writeonly image2D uOut;
+layout(binding = GBUFFER_ALBEDO_UNIT) uniform sampler2D uAlbedo;
+layout(binding = GBUFFER_NORMAL_UNIT) uniform sampler2D uNormal;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
+layout(binding = GBUFFER_MOTION_UNIT) uniform sampler2D uMotion;
+layout(binding = AO_UNIT) uniform sampler2D uAo;
+layout(binding = SHADOW_MAP_UNIT) uniform sampler2DArrayShadow uShadow;
+layout(binding = DEBUG_HDR_UNIT) uniform sampler2D uHdr;
+layout(binding = DEBUG_SKY_UNIT) uniform sampler2D uSky;
+layout(binding = OUT_IMAGE, rgba8) uniform writeonly image2D uOut;
 uniform int uDebugView;       // DebugView enum value (frame_inputs.h)
 uniform int uHasSky;
 uniform vec3 uSkyColor;  // shown by `sky` when no sky pass ran

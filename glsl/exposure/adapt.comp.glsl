@@ -1,10 +1,11 @@
 #version 450 core
 // Auto-exposure 2/2: percentile metering of the histogram and exponential adaptation (one group).
 // The percentile walk is serial on one thread: 256 steps are cheaper than a parallel scan's barriers.
+#include "lib/slots.glsl"
 #include "exposure/exposure_layout.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 1) readonly buffer Histogram { uint bins[]; };
-layout(std430, binding = 0) buffer Exposure { ExposureState state; };
+layout(std430, binding = EXPOSURE_HISTOGRAM_BUFFER) readonly buffer Histogram { uint bins[]; };
+layout(std430, binding = EXPOSURE_STATE_BUFFER) buffer Exposure { ExposureState state; };
 uniform float uLowPercentile;  // ignore the darkest fraction
 uniform float uHighPercentile; // and everything above this fraction
 uniform float uKey;            // target luminance after exposure

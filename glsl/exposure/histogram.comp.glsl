@@ -5,10 +5,11 @@
 // touching shared memory. Sky and flat ground give long runs, so shared-atomic contention drops
 // several-fold and the per-group flush of 256 global atomics happens 16x less often than with one
 // pixel per thread. Counts are integers: the result is the same histogram whatever the order.
+#include "lib/slots.glsl"
 #include "exposure/exposure_layout.glsl"
 layout(local_size_x = 16, local_size_y = 16) in;
-layout(binding = 0) uniform sampler2D uHdr;
-layout(std430, binding = 1) buffer Histogram { uint bins[]; };
+layout(binding = HDR_UNIT) uniform sampler2D uHdr;
+layout(std430, binding = EXPOSURE_HISTOGRAM_BUFFER) buffer Histogram { uint bins[]; };
 shared uint sBins[kHistogramBins];
 
 void main() {

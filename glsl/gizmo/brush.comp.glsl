@@ -5,10 +5,12 @@
 // a sphere, or the stamp's cube / cylinder in its frame; the colour is the kind (src/passes/gizmo_pass.cpp).
 // The flatten brush adds its plane: a disc where the plane cuts the sphere, with a bright rim, drawn
 // fainter where the terrain hides it so the whole cut stays readable.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform image2D uHdr;
-layout(binding = 0) uniform sampler2D uDepth; // reverse-Z: 0 = infinitely far
+layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth; // reverse-Z: 0 = infinitely far
 uniform vec4 uSphere;                         // xyz centre, w radius
 uniform vec3 uColor;
 uniform float uAlpha;
@@ -87,10 +89,8 @@ float hitShape(vec3 ro, vec3 rd, out vec3 n, out float edge) {
 }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uHdr);
-  if (any(greaterThanEqual(p, size))) return;
-  vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
+  COMPUTE_TEXEL(p, size, uHdr);
+  vec2 ndc = texelUv(p, size) * 2.0 - 1.0;
   vec3 ro = uCameraPos.xyz;
   vec3 rd = normalize(worldAt(ndc, 0.5) - ro);
   float depth = texelFetch(uDepth, p, 0).r;

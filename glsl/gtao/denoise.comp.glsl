@@ -1,9 +1,10 @@
 #version 450 core
 // GTAO spatial denoise at half res: depth-aware 4x4 box, which covers each of the 16 noise rotations
 // once, so the slice pattern averages out. Keeps g = the centre's view distance for the upsample.
+#include "lib/slots.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uRaw; // r = visibility, g = view distance (0 = sky)
-layout(binding = 0, rg16f) uniform writeonly image2D uOut;
+layout(binding = GTAO_HALF_UNIT) uniform sampler2D uRaw; // r = visibility, g = view distance (0 = sky)
+layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
 uniform float uDepthTolerance; // relative view-distance difference that gets zero weight
 
 void main() {

@@ -4,8 +4,10 @@
 // Mirror of the block: src/passes/sky_model.h (AtmosphereGpu).
 #ifndef LIB_ATMOSPHERE_GLSL
 #define LIB_ATMOSPHERE_GLSL
+#include "lib/ray_sphere.glsl"
+#include "lib/slots.glsl"
 
-layout(std140, binding = 2) uniform AtmosphereBlock {
+layout(std140, binding = ATMOSPHERE_BLOCK) uniform AtmosphereBlock {
   vec4 aRadii;    // bottom, top, sun angular radius, sun disk scale
   vec4 aRayleigh; // scattering, scale height
   vec4 aMie;      // scattering, scale height
@@ -16,9 +18,9 @@ layout(std140, binding = 2) uniform AtmosphereBlock {
   vec4 aStars;    // brightness, sky cutoff
 };
 
-layout(binding = 0) uniform sampler2D uTransmittanceLut;
-layout(binding = 1) uniform sampler2D uMultiScatLut;
-layout(binding = 2) uniform sampler2D uSkyViewLut;
+layout(binding = ATMOSPHERE_TRANSMITTANCE_UNIT) uniform sampler2D uTransmittanceLut;
+layout(binding = ATMOSPHERE_MULTISCAT_UNIT) uniform sampler2D uMultiScatLut;
+layout(binding = ATMOSPHERE_SKY_VIEW_UNIT) uniform sampler2D uSkyViewLut;
 
 const float kPi = 3.14159265358979;
 const vec2 kTransmittanceLutSize = vec2(256.0, 64.0);
@@ -29,27 +31,6 @@ const float kPlanetEps = 1e-3;
 
 float bottomRadius() { return aRadii.x; }
 float topRadius() { return aRadii.y; }
-
-// Nearest positive hit of a ray with a sphere at the origin, or -1.
-float raySphereNearest(vec3 ro, vec3 rd, float radius) {
-  float b = dot(ro, rd);
-  float c = dot(ro, ro) - radius * radius;
-  float disc = b * b - c;
-  if (disc < 0.0) return -1.0;
-  float q = sqrt(disc);
-  float t0 = -b - q, t1 = -b + q;
-  if (t0 >= 0.0) return t0;
-  return t1 >= 0.0 ? t1 : -1.0;
-}
-// Entry/exit distances (x may be negative when inside); x > y when missed.
-vec2 raySphereRange(vec3 ro, vec3 rd, float radius) {
-  float b = dot(ro, rd);
-  float c = dot(ro, ro) - radius * radius;
-  float disc = b * b - c;
-  if (disc < 0.0) return vec2(1.0, -1.0);
-  float q = sqrt(disc);
-  return vec2(-b - q, -b + q);
-}
 
 struct Medium {
   vec3 rayleighScattering;

@@ -1,7 +1,8 @@
 // The per-frame view block, bound at binding 0 by the renderer. Mirror: src/passes/frame_inputs.h.
 #ifndef LIB_VIEW_UNIFORMS_GLSL
 #define LIB_VIEW_UNIFORMS_GLSL
-layout(std140, binding = 0) uniform ViewBlock {
+#include "lib/slots.glsl"
+layout(std140, binding = VIEW_BLOCK) uniform ViewBlock {
   mat4 uView;
   mat4 uProj;
   mat4 uViewProj;

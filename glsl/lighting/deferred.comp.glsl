@@ -1,6 +1,8 @@
 #version 450 core
 // Deferred lighting: sun (GGX + Lambert, cascaded shadows, cloud shadows) + IBL diffuse/specular with
 // AO, into the HDR target. Sky pixels (depth == 0) are left as the sky pass wrote them, or get uSkyColor.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/octahedral.glsl"
 #include "lighting/brdf.glsl"
@@ -8,26 +10,27 @@
 #include "clouds/shadow_sample.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2D uAlbedo;
-layout(binding = 1) uniform sampler2D uNormal;
-layout(binding = 2) uniform sampler2D uMaterial;
-layout(binding = 3) uniform sampler2D uDepth;
-layout(binding = 4) uniform sampler2D uAo;
-layout(binding = 5) uniform sampler2DArrayShadow uShadow;
-layout(binding = 6) uniform samplerCube uIrradiance;
-layout(binding = 7) uniform samplerCube uPrefiltered;
-layout(binding = 8) uniform sampler2D uBrdfLut;
-layout(binding = 0, rgba16f) uniform writeonly image2D uHdr;
+layout(binding = GBUFFER_ALBEDO_UNIT) uniform sampler2D uAlbedo;
+layout(binding = GBUFFER_NORMAL_UNIT) uniform sampler2D uNormal;
+layout(binding = GBUFFER_MATERIAL_UNIT) uniform sampler2D uMaterial;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
+layout(binding = AO_UNIT) uniform sampler2D uAo;
+layout(binding = SHADOW_MAP_UNIT) uniform sampler2DArrayShadow uShadow;
+layout(binding = LIGHTING_IRRADIANCE_UNIT) uniform samplerCube uIrradiance;
+layout(binding = LIGHTING_PREFILTERED_UNIT) uniform samplerCube uPrefiltered;
+layout(binding = LIGHTING_BRDF_LUT_UNIT) uniform sampler2D uBrdfLut;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uHdr;
 
-uniform int uWriteSky;          // 1: no sky pass ran, fill depth==0 pixels with uSkyColor
-uniform vec3 uSkyColor;
-uniform float uPrefilteredMaxMip;
-uniform float uIblIntensity;
+// Mirror: passes::LightingParams (src/passes/lighting_pass.h).
+layout(std140, binding = PASS_BLOCK) uniform LightingParams {
+  vec3 uSkyColor;
+  int uWriteSky; // 1: no sky pass ran, fill depth==0 pixels with uSkyColor
+  float uPrefilteredMaxMip;
+  float uIblIntensity;
+};
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uHdr);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uHdr);
   float depth = texelFetch(uDepth, p, 0).r;
   if (depth <= 0.0) { // reverse-Z: cleared to 0 = nothing drawn
     if (uWriteSky != 0) imageStore(uHdr, p, vec4(uSkyColor, 1.0));

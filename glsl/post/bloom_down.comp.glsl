@@ -2,9 +2,10 @@
 // Bloom downsample (Jimenez, CoD:AW 2014): 13 bilinear taps as five overlapping 2x2 boxes (weights
 // 0.5 centre, 0.125 corners). The first mip weights each box by 1/(1+luma) (partial Karis average)
 // so single-pixel fireflies cannot flicker into the whole chain.
+#include "lib/slots.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 uniform float uSrcLod;
 uniform int uKaris;
 

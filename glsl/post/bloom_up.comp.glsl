@@ -1,10 +1,11 @@
 #version 450 core
 // Bloom upsample: 3x3 tent (1-2-1) of the coarser level, added to this level's downsample, so the
 // finest level ends up holding the sum of every level's blur (normalised by the mix).
+#include "lib/slots.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uLow;  // the coarser accumulated level
-layout(binding = 1) uniform sampler2D uBase; // the down chain
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uLow;  // the coarser accumulated level
+layout(binding = BLOOM_CHAIN_UNIT) uniform sampler2D uBase; // the down chain
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 uniform float uLowLod;
 uniform float uBaseLod;
 uniform int uHasBase; // 0: output the tent only

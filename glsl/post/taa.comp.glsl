@@ -1,13 +1,15 @@
 #version 450 core
 // TAA resolve: reproject the history with the G-buffer motion (dilated to the closest depth in 3x3),
 // clip it to the current 3x3 neighbourhood's variance box in YCoCg, blend 1/(1+luma)-weighted.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uCurrent;
-layout(binding = 1) uniform sampler2D uHistory; // bilinear, clamp to edge
-layout(binding = 2) uniform sampler2D uMotion;  // current - previous, UV units
-layout(binding = 3) uniform sampler2D uDepth;   // reverse-Z
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = TAA_CURRENT_UNIT) uniform sampler2D uCurrent;
+layout(binding = TAA_HISTORY_UNIT) uniform sampler2D uHistory; // bilinear, clamp to edge
+layout(binding = GBUFFER_MOTION_UNIT) uniform sampler2D uMotion;  // current - previous, UV units
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;   // reverse-Z
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 uniform int uHistoryValid;
 uniform float uBlend;   // weight of the current frame
 uniform float uGamma;   // variance box half-size in standard deviations
@@ -43,9 +45,7 @@ vec3 sampleHistory(vec2 uv, vec2 size) {
 }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
   vec3 cur = texelFetch(uCurrent, p, 0).rgb;
   if (uHistoryValid == 0) {
     imageStore(uOut, p, vec4(cur, 1.0));
@@ -65,7 +65,7 @@ void main() {
       float d = texelFetch(uDepth, q, 0).r;
       if (d > closest) closest = d, closestP = q; // reverse-Z: larger is nearer
     }
-  vec2 uv = (vec2(p) + 0.5) / vec2(size);
+  vec2 uv = texelUv(p, size);
   vec2 prevUv = uv - texelFetch(uMotion, closestP, 0).rg;
   if (any(lessThan(prevUv, vec2(0.0))) || any(greaterThan(prevUv, vec2(1.0)))) {
     imageStore(uOut, p, vec4(cur, 1.0)); // history was off-screen: nothing to reuse

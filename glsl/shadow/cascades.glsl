@@ -2,7 +2,8 @@
 // Shadow depth is conventional ([0,1], near 0), unlike the camera's reverse-Z.
 #ifndef SHADOW_CASCADES_GLSL
 #define SHADOW_CASCADES_GLSL
-layout(std140, binding = 1) uniform ShadowBlock {
+#include "lib/slots.glsl"
+layout(std140, binding = SHADOW_BLOCK) uniform ShadowBlock {
   mat4 uCascadeViewProj[4];
   vec4 uSplitFar;
   vec4 uTexelWorld;

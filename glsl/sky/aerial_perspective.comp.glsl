@@ -2,22 +2,22 @@
 // Aerial perspective on lit geometry: hdr = hdr * T(camera -> surface) + in-scatter(camera -> surface),
 // ray-marched per pixel with the LUTs (a 12-unit atmosphere is thin enough that a froxel volume
 // would not pay for itself at these resolutions).
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #include "lib/view_uniforms.glsl"
 #ifndef AERIAL_STEPS
 #define AERIAL_STEPS 12
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform image2D uHdr;
-layout(binding = 3) uniform sampler2D uDepth;
+layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uHdr);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uHdr);
   float depth = texelFetch(uDepth, p, 0).r;
   if (depth == 0.0) return;
-  vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
+  vec2 ndc = texelUv(p, size) * 2.0 - 1.0;
   vec4 w = uInvViewProj * vec4(ndc, depth, 1.0);
   vec3 world = w.xyz / w.w;
   vec3 pos = uCameraPos.xyz;

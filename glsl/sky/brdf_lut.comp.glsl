@@ -1,17 +1,17 @@
 #version 450 core
 // Split-sum BRDF LUT (Karis 2013): x = NdotV, y = roughness, rg = (scale, bias) on F0, Smith-GGX
 // height-uncorrelated G with k = alpha / 2 for IBL.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rg16f) uniform writeonly image2D uOut;
+layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
 uniform int uSamples;
 
 float gSchlick(float nDotX, float k) { return nDotX / (nDotX * (1.0 - k) + k); }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
   float nDotV = max((float(p.x) + 0.5) / float(size.x), 1e-3);
   float roughness = (float(p.y) + 0.5) / float(size.y);
   vec3 v = vec3(sqrt(1.0 - nDotV * nDotV), 0.0, nDotV);

@@ -1,10 +1,11 @@
 #version 450 core
 // Diffuse irradiance cube from SH9 (Ramamoorthi & Hanrahan 2001). Stores E(n) / pi, the radiance of a
 // white Lambertian surface, so the lighting's diffuse IBL is albedo * texture(irradiance, n).
+#include "lib/slots.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly imageCube uOut;
-layout(std430, binding = 0) readonly buffer ShIn { vec4 uSh[9]; };
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly imageCube uOut;
+layout(std430, binding = SKY_SH_BUFFER) readonly buffer ShIn { vec4 uSh[9]; };
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID.xyz);

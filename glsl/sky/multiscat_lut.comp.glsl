@@ -1,6 +1,8 @@
 #version 450 core
 // Multiple-scattering LUT (32x32, Hillaire 2020 §5.5): second-order isotropic luminance Psi_ms for
 // (sun zenith cos, altitude), summed to infinite order as L2 / (1 - f_ms). One invocation per texel.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #ifndef MS_DIRS_SQRT
 #define MS_DIRS_SQRT 8
@@ -9,12 +11,10 @@
 #define MS_STEPS 20
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
   vec2 uv = lutTexelToUnit(p, size);
   float sunCos = uv.x * 2.0 - 1.0;
   float r = bottomRadius() + clamp(uv.y, 0.0, 1.0) * (topRadius() - bottomRadius());

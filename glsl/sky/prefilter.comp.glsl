@@ -2,10 +2,11 @@
 // GGX prefiltered specular cube, one mip per dispatch (roughness uRoughness), importance sampled from
 // the mipped equirect panorama with Karis' PDF-based source LOD to keep few samples noise-free.
 // N = V = R (split-sum assumption); roughness 0 is a straight copy.
+#include "lib/slots.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly imageCube uOut;
-layout(binding = 0) uniform sampler2D uPanorama;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly imageCube uOut;
+layout(binding = SKY_PANORAMA_UNIT) uniform sampler2D uPanorama;
 uniform float uRoughness;
 uniform int uSamples;
 

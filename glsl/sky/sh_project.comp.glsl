@@ -1,10 +1,11 @@
 #version 450 core
 // Projects the equirect panorama onto 9 real SH coefficients (rgb), weighting each texel by its solid
 // angle. One work group; the SSBO then holds sum L(w) Y_i(w) dw.
+#include "lib/slots.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 64) in; // 64 x 9 vec3 of shared memory stays well under the 32 KiB minimum
-layout(binding = 0) uniform sampler2D uPanorama;
-layout(std430, binding = 0) writeonly buffer ShOut { vec4 uSh[9]; };
+layout(binding = SKY_PANORAMA_UNIT) uniform sampler2D uPanorama;
+layout(std430, binding = SKY_SH_BUFFER) writeonly buffer ShOut { vec4 uSh[9]; };
 shared vec3 sAcc[64][9];
 
 void main() {

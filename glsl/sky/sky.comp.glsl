@@ -1,19 +1,19 @@
 #version 450 core
 // Sky pass: background pixels (reverse-Z depth == 0) get sky radiance from the sky-view LUT, the
 // transmittance-tinted sun disk and stars where the sky is dark. Geometry pixels are left untouched.
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #include "lib/view_uniforms.glsl"
 #include "sky/sky_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform image2D uHdr;
-layout(binding = 3) uniform sampler2D uDepth;
+layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
+layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uHdr);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uHdr);
   if (texelFetch(uDepth, p, 0).r != 0.0) return;
-  vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
+  vec2 ndc = texelUv(p, size) * 2.0 - 1.0;
   vec4 nearH = uInvViewProj * vec4(ndc, 1.0, 1.0); // reverse-Z: depth 1 is the near plane
   vec3 pos = uCameraPos.xyz;
   vec3 dir = normalize(nearH.xyz / nearH.w - pos);

@@ -1,6 +1,8 @@
 #version 450 core
 // Sky-view LUT (192x108) for one viewpoint and sun: radiance (rgb) and luminance-weighted view-ray
 // transmittance (a). Viewpoint from the view block (per-frame sky) or from uniforms (IBL bake).
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #ifdef FROM_VIEW_BLOCK
 #include "lib/view_uniforms.glsl"
@@ -12,12 +14,10 @@ uniform vec3 uTowardSun;
 #define SKY_VIEW_STEPS 24
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
 #ifdef FROM_VIEW_BLOCK
   vec3 origin = uCameraPos.xyz;
   vec3 towardSun = uTowardSun.xyz;
@@ -31,7 +31,7 @@ void main() {
   // Local frame: +Y zenith, the sun in the XY plane (x >= 0); the azimuth is relative to the sun.
   vec3 sunDir = vec3(sqrt(max(1.0 - sunZenithCos * sunZenithCos, 0.0)), sunZenithCos, 0.0);
   float viewZenithCos, lightViewCos;
-  skyViewParams((vec2(p) + 0.5) / vec2(size), h, viewZenithCos, lightViewCos);
+  skyViewParams(texelUv(p, size), h, viewZenithCos, lightViewCos);
   float s = sqrt(max(1.0 - viewZenithCos * viewZenithCos, 0.0));
   vec3 dir = vec3(s * lightViewCos, viewZenithCos, s * sqrt(max(1.0 - lightViewCos * lightViewCos, 0.0)));
   ScatteringResult r =

@@ -1,16 +1,16 @@
 #version 450 core
 // Transmittance LUT (256x64): transmittance to the top of the atmosphere for (r, mu).
+#include "lib/compute.glsl"
+#include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #ifndef TRANSMITTANCE_STEPS
 #define TRANSMITTANCE_STEPS 40
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
   vec2 uv = lutTexelToUnit(p, size);
   float r, mu;
   transmittanceRMu(uv, r, mu);

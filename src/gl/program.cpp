@@ -192,12 +192,23 @@ Program::~Program() {
 
 Program& Program::operator=(Program&& o) noexcept {
   if (this != &o) {
-    this->~Program();
+    Program old(std::move(*this)); // releases what this held at scope end (members stay alive)
+    locations_.clear();
     id_ = std::exchange(o.id_, 0);
     local_ = o.local_;
     pending_ = std::move(o.pending_);
+    locations_ = std::move(o.locations_);
   }
   return *this;
+}
+
+GLint Program::uniform(const char* name) const {
+  for (const auto& [n, loc] : locations_)
+    if (n == name)
+      return loc;
+  const GLint loc = glGetUniformLocation(id(), name);
+  locations_.emplace_back(name, loc);
+  return loc;
 }
 
 void Program::dispatchCovering(int x, int y, int z) const {

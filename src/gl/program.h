@@ -38,7 +38,8 @@ public:
   }
   ~Program();
   Program(Program&& o) noexcept
-      : id_(std::exchange(o.id_, 0)), local_(o.local_), pending_(std::move(o.pending_)) {}
+      : id_(std::exchange(o.id_, 0)), local_(o.local_), pending_(std::move(o.pending_)),
+        locations_(std::move(o.locations_)) {}
   Program& operator=(Program&& o) noexcept;
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;
@@ -51,7 +52,9 @@ public:
   }
   explicit operator bool() const { return id_ != 0; }
   void use() const { glUseProgram(id()); }
-  GLint uniform(const char* name) const { return glGetUniformLocation(id(), name); }
+  // A uniform's location, queried from the driver once per program and name (the first call), then
+  // served from a small table: per-frame call sites pay a string compare, not a GL round trip.
+  GLint uniform(const char* name) const;
   // Dispatch helper: ceil-divides the global size by the program's local size (read once at link).
   void dispatchCovering(int x, int y = 1, int z = 1) const;
 
@@ -60,6 +63,7 @@ private:
   GLuint id_ = 0;
   mutable std::array<GLint, 3> local_{1, 1, 1}; // compute work-group size; 1s for graphics programs
   mutable std::shared_ptr<PendingLink> pending_;
+  mutable std::vector<std::pair<std::string, GLint>> locations_; // uniform() cache, -1 included
 };
 
 // While one is alive (one at a time, on the context's thread), new Programs defer their status

@@ -3,6 +3,7 @@
 
 #include "gl/debug_output.h"
 #include "passes/render_data.h"
+#include "passes/slots.h"
 
 #include <glm/glm.hpp>
 
@@ -83,10 +84,10 @@ void Atmosphere::setSkyViewInputs(glm::vec3 cameraPos, glm::vec3 towardSun) {
 }
 
 void Atmosphere::bindShared(GLuint skyView) const {
-  glBindBufferBase(GL_UNIFORM_BUFFER, kAtmosphereUboBinding, ubo_.id());
-  glBindTextureUnit(0, transmittance_.id());
-  glBindTextureUnit(1, multiScat_.id());
-  glBindTextureUnit(2, skyView);
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kAtmosphereBlock, ubo_.id());
+  glBindTextureUnit(slots::kTransmittanceLut, transmittance_.id());
+  glBindTextureUnit(slots::kMultiScatLut, multiScat_.id());
+  glBindTextureUnit(slots::kSkyViewLut, skyView);
 }
 
 void Atmosphere::updateLutsIfDirty() {
@@ -95,11 +96,11 @@ void Atmosphere::updateLutsIfDirty() {
   gl::ScopedDebugGroup group("Atmosphere.luts");
   bindShared(skyView_.id());
   transmittanceProg_.use();
-  glBindImageTexture(0, transmittance_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, transmittance_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   transmittanceProg_.dispatchCovering(kTransmittanceW, kTransmittanceH);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   multiScatProg_.use();
-  glBindImageTexture(0, multiScat_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, multiScat_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   multiScatProg_.dispatchCovering(kMultiScatSize, kMultiScatSize);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   dirty_ = false;
@@ -109,7 +110,7 @@ void Atmosphere::updateLutsIfDirty() {
 void Atmosphere::dispatchSkyViewFromViewBlock() const {
   bindShared(0);
   skyViewProg_.use();
-  glBindImageTexture(0, skyView_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, skyView_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   skyViewProg_.dispatchCovering(kSkyViewW, kSkyViewH);
 }
 
@@ -118,17 +119,17 @@ void Atmosphere::dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towa
   skyViewBakeProg_.use();
   glProgramUniform3fv(skyViewBakeProg_.id(), skyViewBakeProg_.uniform("uOrigin"), 1, &origin.x);
   glProgramUniform3fv(skyViewBakeProg_.id(), skyViewBakeProg_.uniform("uTowardSun"), 1, &towardSun.x);
-  glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   skyViewBakeProg_.dispatchCovering(kSkyViewW, kSkyViewH);
 }
 
-// The sky and the aerial perspective bind alike: shared LUTs, depth on unit 3, HDR read-write.
+// The sky and the aerial perspective bind alike: shared LUTs, depth, HDR read-write.
 void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width,
                                  int height) const {
   bindShared(skyView_.id());
-  glBindTextureUnit(3, depth);
+  glBindTextureUnit(slots::kDepth, depth);
   prog.use();
-  glBindImageTexture(0, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
   prog.dispatchCovering(width, height);
 }
 
@@ -140,7 +141,8 @@ void Atmosphere::dispatchAerial(GLuint hdr, GLuint depth, int width, int height)
   dispatchOverHdr(aerialProg_, hdr, depth, width, height);
 }
 
-rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth) {
+rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
+                                         AtmosphereLutData* lutsOut) {
   struct LutData {
     rg::TextureHandle transmittance, multiScat;
   };
@@ -193,7 +195,8 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
         const auto& desc = res.desc(d.hdr);
         dispatchSky(res.texture(d.hdr), res.texture(d.depth), desc.width, desc.height);
       });
-  g.blackboard().add<AtmosphereLutData>(AtmosphereLutData{trans, ms, skyView});
+  if (lutsOut)
+    *lutsOut = AtmosphereLutData{trans, ms, skyView};
   return sky.hdr;
 }
 

@@ -10,6 +10,7 @@
 #include "gl/buffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "passes/render_data.h"
 #include "passes/sky_model.h"
 #include "render_graph/render_graph.h"
 
@@ -51,8 +52,11 @@ public:
   // Graph passes. The view block (binding 0) must be bound by the renderer; the sky uses its
   // cameraPos and towardSun (towardSun.w is ignored: settings().sunIlluminance is the sun's
   // strength). addSkyPass writes only pixels with depth == 0, so it may run before or after lighting.
+  // lutsOut (optional): this frame's LUT handles, for the passes lit through the atmosphere later
+  // (the clouds).
   render_graph::TextureHandle addSkyPass(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
-                                         render_graph::TextureHandle depth);
+                                         render_graph::TextureHandle depth,
+                                         AtmosphereLutData* lutsOut = nullptr);
   // Attenuates lit geometry (depth > 0) by the view-ray transmittance and adds the in-scatter up to
   // the surface: run after lighting. Reads and writes hdr in place.
   render_graph::TextureHandle addAerialPerspectivePass(render_graph::RenderGraph& g,

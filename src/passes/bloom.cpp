@@ -2,6 +2,9 @@
 // a pass are ordered with explicit texture-fetch barriers since they touch levels of one texture.
 #include "passes/bloom.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 #include <algorithm>
 
 namespace terranaut::passes {
@@ -43,18 +46,17 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
       },
       [this, levels, half, s](const DownData& d, rg::PassResources& res) {
         down_.use();
-        glBindSampler(0, sampler_.id());
+        gl::ScopedBindings bind;
         for (int level = 0; level < levels; ++level) {
           if (level > 0)
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-          glBindTextureUnit(0, res.texture(level == 0 ? d.hdr : d.down));
+          bind.texture(slots::kBloomSource, res.texture(level == 0 ? d.hdr : d.down), sampler_.id());
           glUniform1f(down_.uniform("uSrcLod"), level == 0 ? 0.0f : static_cast<float>(level - 1));
           glUniform1i(down_.uniform("uKaris"), level == 0 && s.karis ? 1 : 0);
-          glBindImageTexture(0, res.texture(d.down), level, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+          bind.image(slots::kOutImage, res.texture(d.down), GL_WRITE_ONLY, GL_RGBA16F, level);
           const glm::ivec2 ls = levelSize(half, level);
           down_.dispatchCovering(ls.x, ls.y);
         }
-        glBindSampler(0, 0);
       });
 
   // up[i] = down[i] + tent(up[i + 1]), up[levels - 1] = down[levels - 1]: the finest level sums them all.
@@ -72,21 +74,20 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
         },
         [this, levels, half](const UpData& d, rg::PassResources& res) {
           up_.use();
-          glBindSampler(0, sampler_.id());
-          glBindTextureUnit(1, res.texture(d.down));
+          gl::ScopedBindings bind;
+          bind.texture(slots::kBloomChain, res.texture(d.down));
           glUniform1i(up_.uniform("uHasBase"), 1);
           for (int level = levels - 2; level >= 0; --level) {
             if (level < levels - 2)
               glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
             const bool fromDown = level == levels - 2; // the coarsest level was never accumulated
-            glBindTextureUnit(0, res.texture(fromDown ? d.down : d.up));
+            bind.texture(slots::kBloomSource, res.texture(fromDown ? d.down : d.up), sampler_.id());
             glUniform1f(up_.uniform("uLowLod"), static_cast<float>(level + 1));
             glUniform1f(up_.uniform("uBaseLod"), static_cast<float>(level));
-            glBindImageTexture(0, res.texture(d.up), level, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+            bind.image(slots::kOutImage, res.texture(d.up), GL_WRITE_ONLY, GL_RGBA16F, level);
             const glm::ivec2 ls = levelSize(half, level);
             up_.dispatchCovering(ls.x, ls.y);
           }
-          glBindSampler(0, 0);
         });
     accumulated = up.up;
   }
@@ -104,14 +105,13 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
       },
       [this, levels, s](const MixData& d, rg::PassResources& res) {
         mix_.use();
-        glBindSampler(1, sampler_.id());
-        glBindTextureUnit(0, res.texture(d.hdr));
-        glBindTextureUnit(1, res.texture(d.bloom));
+        gl::ScopedBindings bind;
+        bind.texture(slots::kHdr, res.texture(d.hdr));
+        bind.texture(slots::kBloomChain, res.texture(d.bloom), sampler_.id());
         glUniform1f(mix_.uniform("uIntensity"), s.intensity);
         glUniform1f(mix_.uniform("uInvLevels"), 1.0f / static_cast<float>(levels));
-        glBindImageTexture(0, res.texture(d.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        bind.image(slots::kOutImage, res.texture(d.out), GL_WRITE_ONLY, GL_RGBA16F);
         mix_.dispatchCovering(res.desc(d.out).width, res.desc(d.out).height);
-        glBindSampler(1, 0);
       });
   return mx.out;
 }

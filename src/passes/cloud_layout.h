@@ -1,5 +1,5 @@
-// C++ mirror of glsl/clouds/cloud_layout.glsl: the cloud parameter block (std140) and the texture
-// units the cloud passes and the deferred lighting's cloud-shadow lookup use.
+// C++ mirror of glsl/clouds/cloud_layout.glsl: the cloud parameter block (std140). Its binding and the
+// cloud texture units are in src/passes/slots.h.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -7,13 +7,6 @@
 #include <cstddef>
 
 namespace terranaut::passes {
-
-inline constexpr unsigned kCloudUboBinding = 3;
-inline constexpr unsigned kCloudDepthUnit = 3;
-inline constexpr unsigned kCloudBaseNoiseUnit = 4;
-inline constexpr unsigned kCloudDetailNoiseUnit = 5;
-inline constexpr unsigned kCloudOverlayUnit = 6;
-inline constexpr unsigned kCloudShadowUnit = 9;
 
 struct alignas(16) CloudUniforms {
   glm::mat4 noiseFrame; // upper 3x3 used

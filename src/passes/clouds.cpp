@@ -5,6 +5,7 @@
 #include "gl/debug_output.h"
 #include "passes/atmosphere.h"
 #include "passes/render_data.h"
+#include "passes/slots.h"
 
 #include <algorithm>
 #include <string>
@@ -22,7 +23,7 @@ gl::Texture noiseCube(int size, const char* label) {
 }
 void generate(const gl::Program& prog, const gl::Texture& tex) {
   prog.use();
-  glBindImageTexture(0, tex.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  glBindImageTexture(slots::kOutImage, tex.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
   prog.dispatchCovering(tex.desc().width, tex.desc().height, tex.desc().depth);
 }
 } // namespace
@@ -88,17 +89,17 @@ void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towa
 }
 
 void PlanetClouds::bindCommon() const {
-  glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, ubo_.id());
-  glBindTextureUnit(kCloudBaseNoiseUnit, baseNoise_.id());
-  glBindTextureUnit(kCloudDetailNoiseUnit, detailNoise_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kCloudBlock, ubo_.id());
+  glBindTextureUnit(slots::kCloudBaseNoise, baseNoise_.id());
+  glBindTextureUnit(slots::kCloudDetailNoise, detailNoise_.id());
 }
 
 void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, GLuint skyView) const {
   atmosphere_.bindShared(skyView);
   bindCommon();
-  glBindTextureUnit(kCloudDepthUnit, depth);
+  glBindTextureUnit(slots::kDepth, depth);
   marchProg_.use();
-  glBindImageTexture(0, overlay, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, overlay, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   marchProg_.dispatchCovering(size.x, size.y);
 }
 
@@ -107,18 +108,18 @@ void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size) 
 }
 
 void PlanetClouds::dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const {
-  glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, ubo_.id());
-  glBindTextureUnit(kCloudDepthUnit, depth);
-  glBindTextureUnit(kCloudOverlayUnit, overlay);
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kCloudBlock, ubo_.id());
+  glBindTextureUnit(slots::kDepth, depth);
+  glBindTextureUnit(slots::kCloudOverlay, overlay);
   compositeProg_.use();
-  glBindImageTexture(0, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
   compositeProg_.dispatchCovering(size.x, size.y);
 }
 
 void PlanetClouds::dispatchShadowMap(GLuint map, int size) const {
   bindCommon();
   shadowProg_.use();
-  glBindImageTexture(0, map, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kOutImage, map, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   shadowProg_.dispatchCovering(size, size);
 }
 
@@ -154,16 +155,15 @@ std::optional<CloudShadowData> PlanetClouds::addShadowPass(rg::RenderGraph& g, c
   return CloudShadowData{d.map, d.params};
 }
 
-void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize) {
+rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depthIn,
+                                    const AtmosphereLutData* skyLuts, const FrameInputs& in,
+                                    glm::ivec2 renderSize) {
   if (!in.clouds)
-    return;
+    return hdr;
   updateUniforms(in.time, in.planetRadius, in.towardSun);
-  rg::Blackboard& bb = g.blackboard();
-  HdrData& hdrData = bb.get<HdrData>();
-  const rg::TextureHandle depthIn = bb.get<GBufferData>().depth;
   AtmosphereLutData luts;
-  if (const AtmosphereLutData* published = bb.tryGet<AtmosphereLutData>()) {
-    luts = *published;
+  if (skyLuts) {
+    luts = *skyLuts;
   } else { // no sky pass this frame (tests): the atmosphere's own, last-built LUTs
     luts.transmittance = g.importTexture("atmosphere.transmittance", {GL_TEXTURE_2D, GL_RGBA16F},
                                          atmosphere_.transmittanceLut());
@@ -206,14 +206,14 @@ void PlanetClouds::addToGraph(rg::RenderGraph& g, const FrameInputs& in, glm::iv
         b.read(params, rg::Usage::Uniform);
         d.overlay = b.read(m.overlay, rg::Usage::Sampled);
         d.depth = b.read(depthIn, rg::Usage::Sampled);
-        d.hdr = b.write(hdrData.hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
+        d.hdr = b.write(hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
       },
       [this](const CompositeData& d, rg::PassResources& res) {
         const auto& hd = res.desc(d.hdr);
         dispatchComposite(res.texture(d.hdr), res.texture(d.depth), res.texture(d.overlay),
                           {hd.width, hd.height});
       });
-  hdrData.hdr = c.hdr;
+  return c.hdr;
 }
 
 } // namespace terranaut::passes

@@ -69,10 +69,12 @@ public:
   // Before the lighting: Clouds.shadowMap, returning the map and parameter block the deferred
   // lighting samples. Nothing (nullopt) when in.clouds is false or quality.shadowMapSize is 0.
   std::optional<CloudShadowData> addShadowPass(render_graph::RenderGraph& g, const FrameInputs& in);
-  // After the lighting: finds HdrData, GBufferData (and AtmosphereLutData when the sky pass published it),
-  // adds Clouds.march + Clouds.composite and stores the renamed HDR handle back. Nothing when
-  // in.clouds is false (--noclouds). renderSize: the G-buffer / HDR size.
-  void addToGraph(render_graph::RenderGraph& g, const FrameInputs& in, glm::ivec2 renderSize);
+  // After the lighting: Clouds.march (reads depth and the sky pass's LUTs; null skyLuts: no sky pass
+  // this frame, the atmosphere's last-built LUTs) + Clouds.composite over hdr; returns the renamed
+  // hdr, or hdr itself when in.clouds is false (--noclouds). renderSize: the G-buffer / HDR size.
+  render_graph::TextureHandle add(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
+                                  render_graph::TextureHandle depth, const AtmosphereLutData* skyLuts,
+                                  const FrameInputs& in, glm::ivec2 renderSize);
 
   // Immediate GL (tests, benchmarks). updateUniforms fills and uploads the parameter block for a
   // frame; the dispatches bind it, the view block (binding 0) must be bound by the caller, and

@@ -1,6 +1,9 @@
 // CompositePass: composite and debug-view compute dispatches (8x8 groups over the output).
 #include "passes/composite_pass.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 namespace terranaut::passes {
 
 CompositePass::CompositePass(const gl::ShaderLoader& loader)
@@ -32,13 +35,13 @@ rg::TextureHandle CompositePass::addComposite(rg::RenderGraph& graph, const Fram
       },
       [this](const Data& data, rg::PassResources& res) {
         composite_.use();
-        glBindTextureUnit(0, res.texture(data.hdr));
-        glBindSampler(0, linearSampler_.id()); // the upsample when the render scale is below 1
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, res.buffer(data.exposure));
-        glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        gl::ScopedBindings bind;
+        // The linear sampler is the upsample when the render scale is below 1.
+        bind.texture(slots::kHdr, res.texture(data.hdr), linearSampler_.id())
+            .storageBuffer(slots::kExposureState, res.buffer(data.exposure))
+            .image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA8);
         const auto& desc = res.desc(data.out);
         composite_.dispatchCovering(desc.width, desc.height);
-        glBindSampler(0, 0);
       });
   return d.out;
 }
@@ -65,22 +68,22 @@ rg::TextureHandle CompositePass::addDebugView(rg::RenderGraph& graph, DebugView 
       },
       [this, view, params](const Data& data, rg::PassResources& res) {
         debug_.use();
-        const rg::TextureHandle inputs[] = {data.albedo, data.normal, data.depth, data.motion,
-                                            data.ao,     data.shadow, data.hdr};
-        for (GLuint unit = 0; unit < 7; ++unit)
-          glBindTextureUnit(unit, res.texture(inputs[unit]));
-        glBindTextureUnit(7, res.texture(data.hdr)); // the sky view shows the HDR where depth == 0
-        glBindSampler(4, linearSampler_.id());
-        glBindSampler(5, shadowSampler_.id());
+        gl::ScopedBindings bind;
+        bind.texture(slots::kAlbedo, res.texture(data.albedo))
+            .texture(slots::kNormal, res.texture(data.normal))
+            .texture(slots::kDepth, res.texture(data.depth))
+            .texture(slots::kMotion, res.texture(data.motion))
+            .texture(slots::kAo, res.texture(data.ao), linearSampler_.id())
+            .texture(slots::kShadowMap, res.texture(data.shadow), shadowSampler_.id())
+            .texture(slots::kDebugHdr, res.texture(data.hdr))
+            .texture(slots::kDebugSky, res.texture(data.hdr)) // the sky view shows the HDR where depth == 0
+            .image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA8);
         glUniform1i(debug_.uniform("uDebugView"), static_cast<int>(view));
         glUniform1i(debug_.uniform("uHasSky"), params.hasSky ? 1 : 0);
         glUniform3f(debug_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
         glUniform1f(debug_.uniform("uLitExposure"), params.litExposure);
-        glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         const auto& desc = res.desc(data.out);
         debug_.dispatchCovering(desc.width, desc.height);
-        glBindSampler(4, 0);
-        glBindSampler(5, 0);
       });
   return d.out;
 }

@@ -2,6 +2,7 @@
 #include "passes/dynamic_sky.h"
 
 #include "gl/debug_output.h"
+#include "passes/slots.h"
 
 #include <algorithm>
 
@@ -51,7 +52,7 @@ void DynamicSky::computeBrdfLut() {
   gl::ScopedDebugGroup group("DynamicSky.brdfLut");
   brdfProg_.use();
   glProgramUniform1i(brdfProg_.id(), brdfProg_.uniform("uSamples"), quality_.brdfSamples);
-  glBindImageTexture(0, brdf_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
+  glBindImageTexture(slots::kOutImage, brdf_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
   brdfProg_.dispatchCovering(quality_.brdfSize, quality_.brdfSize);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }
@@ -67,21 +68,21 @@ void DynamicSky::runStep(int step, int set, glm::vec3 towardSun, glm::vec3 posit
     glProgramUniform3fv(panoramaProg_.id(), panoramaProg_.uniform("uOrigin"), 1, &position.x);
     glProgramUniform3fv(panoramaProg_.id(), panoramaProg_.uniform("uTowardSun"), 1, &sun.x);
     glProgramUniform1f(panoramaProg_.id(), panoramaProg_.uniform("uExposure"), exposure_);
-    glBindImageTexture(0, panorama_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(slots::kOutImage, panorama_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     panoramaProg_.dispatchCovering(panorama_.desc().width, panorama_.desc().height);
     // generateMipmap reads through the texture path.
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
     panorama_.generateMipmaps();
     return;
   }
-  glBindTextureUnit(0, panorama);
+  glBindTextureUnit(slots::kPanorama, panorama);
   if (step == 1) {
     shProg_.use();
-    sh_.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    sh_.bindBase(GL_SHADER_STORAGE_BUFFER, slots::kShBuffer);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     irradianceProg_.use();
-    glBindImageTexture(0, irradiance_[set].id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(slots::kOutImage, irradiance_[set].id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     irradianceProg_.dispatchCovering(quality_.irradianceSize, quality_.irradianceSize, 6);
   } else {
     const int m = step - 2;
@@ -89,7 +90,7 @@ void DynamicSky::runStep(int step, int set, glm::vec3 towardSun, glm::vec3 posit
     prefilterProg_.use();
     glProgramUniform1f(prefilterProg_.id(), prefilterProg_.uniform("uRoughness"), mipRoughness(m));
     glProgramUniform1i(prefilterProg_.id(), prefilterProg_.uniform("uSamples"), quality_.prefilterSamples);
-    glBindImageTexture(0, prefiltered_[set].id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(slots::kOutImage, prefiltered_[set].id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     prefilterProg_.dispatchCovering(size, size, 6);
   }
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

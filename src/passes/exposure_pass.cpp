@@ -1,6 +1,9 @@
 // AutoExposurePass: clear + histogram dispatch, then a one-group metering/adaptation dispatch.
 #include "passes/exposure_pass.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 #include "gl/readback.h"
 
 namespace terranaut::passes {
@@ -44,8 +47,9 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
         const GLuint buf = res.buffer(d.hist);
         glClearNamedBufferData(buf, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
         histogramProg_.use();
-        glBindTextureUnit(0, res.texture(d.hdr));
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buf);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kHdr, res.texture(d.hdr));
+        bind.storageBuffer(slots::kExposureHistogram, buf);
         const auto& desc = res.desc(d.hdr);
         const auto perThread = [](int n) {
           return (n + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread;
@@ -65,6 +69,7 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
       },
       [this, settings, alpha](const AdaptData& d, rg::PassResources& res) {
         adaptProg_.use();
+        gl::ScopedBindings bind;
         const MeteringParams& m = settings.metering;
         glUniform1f(adaptProg_.uniform("uLowPercentile"), m.lowPercentile);
         glUniform1f(adaptProg_.uniform("uHighPercentile"), m.highPercentile);
@@ -74,8 +79,8 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
         glUniform1f(adaptProg_.uniform("uAlpha"), alpha);
         glUniform1i(adaptProg_.uniform("uAuto"), settings.autoExposure ? 1 : 0);
         glUniform1f(adaptProg_.uniform("uFixedExposure"), settings.fixedExposure);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, res.buffer(d.hist));
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, res.buffer(d.state));
+        bind.storageBuffer(slots::kExposureHistogram, res.buffer(d.hist));
+        bind.storageBuffer(slots::kExposureState, res.buffer(d.state));
         glDispatchCompute(1, 1, 1);
       });
   return ExposureData{a.state, a.hist};

@@ -30,8 +30,9 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
   rg::TextureHandle hdr =
       g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
+  AtmosphereLutData skyLuts; // the sky pass's LUTs, which light and haze the clouds
   if (atmosphere_)
-    hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
+    hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts);
   hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow,
                       {!atmosphere_, options_.skyColor});
   f.hdrLit = hdr;
@@ -42,7 +43,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   if (atmosphere_)
     hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
   if (clouds_ && in.clouds)
-    hdr = addClouds(g, hdr, f.gbuffer, in);
+    hdr = clouds_->add(g, hdr, f.gbuffer.depth, atmosphere_ ? &skyLuts : nullptr, in, renderSize_);
   f.hdrScene = hdr;
 
   if (taa_)
@@ -70,16 +71,6 @@ IblData Renderer::skyIbl(rg::RenderGraph& g, const FrameInputs& in) {
     h = sky_->bakeInProgress() ? sky_->addBakeStepPass(g) : sky_->import(g);
   }
   return IblData{h.irradiance, h.prefiltered, h.brdfLut, sky_->prefilteredMips()};
-}
-
-// The cloud passes still find their inputs on the blackboard (src/passes/clouds.h).
-rg::TextureHandle Renderer::addClouds(rg::RenderGraph& g, rg::TextureHandle hdr, const GBufferData& gbuffer,
-                                      const FrameInputs& in) {
-  rg::Blackboard& bb = g.blackboard();
-  bb.add<GBufferData>(gbuffer);
-  bb.add<HdrData>(HdrData{hdr});
-  clouds_->addToGraph(g, in, renderSize_);
-  return bb.get<HdrData>().hdr;
 }
 
 } // namespace terranaut::passes

@@ -1,6 +1,8 @@
 // G-buffer and shadow passes: fixed-function state set here, drawing delegated to GeometryDrawers.
 #include "passes/geometry_passes.h"
 
+#include "passes/slots.h"
+
 #include <algorithm>
 
 #include <string>
@@ -68,7 +70,7 @@ GBufferData GBufferPass::add(rg::RenderGraph& graph, glm::ivec2 size, const Geom
         glCullFace(GL_BACK);
         glFrontFace(GL_CCW);
         glDisable(GL_BLEND);
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, viewUbo);
+        glBindBufferBase(GL_UNIFORM_BUFFER, slots::kViewBlock, viewUbo);
         glBindVertexArray(emptyVao_.id());
         for (GeometryDrawer* drawer : drawers)
           drawer->drawGBuffer(viewUbo);

@@ -1,6 +1,9 @@
 // BrushGizmoPass: one compute dispatch over the HDR target (load, blend, store per covered pixel).
 #include "passes/gizmo_pass.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
@@ -70,8 +73,9 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
         glUniform4f(program_.uniform("uPlane"), n.x, n.y, n.z, glm::dot(n, brush.planePoint));
         glUniform3f(program_.uniform("uPlaneColor"), kFlattenPlaneColor.x, kFlattenPlaneColor.y,
                     kFlattenPlaneColor.z);
-        glBindTextureUnit(0, res.texture(data.depth));
-        glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kDepth, res.texture(data.depth));
+        bind.image(slots::kOutImage, res.texture(data.hdr), GL_READ_WRITE, GL_RGBA16F);
         const auto& desc = res.desc(data.hdr);
         program_.dispatchCovering(desc.width, desc.height);
       });

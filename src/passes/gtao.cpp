@@ -1,6 +1,9 @@
 // Gtao: three compute passes (horizon search and denoise at half res, upsample at full res).
 #include "passes/gtao.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 #include <algorithm>
 
 namespace terranaut::passes {
@@ -39,9 +42,10 @@ AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs
       [this, s, frameNoise = s.temporalNoise && in.taa ? static_cast<int>(in.frame % 16) : 0,
        size](const HorizonData& d, rg::PassResources& res) {
         horizon_.use();
-        glBindTextureUnit(0, res.texture(d.depth));
-        glBindTextureUnit(1, res.texture(d.normal));
-        glBindImageTexture(0, res.texture(d.raw), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kDepth, res.texture(d.depth));
+        bind.texture(slots::kNormal, res.texture(d.normal));
+        bind.image(slots::kOutImage, res.texture(d.raw), GL_WRITE_ONLY, GL_RG16F);
         // XeGTAO's falloff line: weight 1 up to (1 - falloff) * radius, 0 at the radius.
         const float range = std::max(1e-4f, s.falloff * s.radius);
         const float from = s.radius - range;
@@ -68,8 +72,9 @@ AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs
       },
       [this, s](const DenoiseData& d, rg::PassResources& res) {
         denoise_.use();
-        glBindTextureUnit(0, res.texture(d.raw));
-        glBindImageTexture(0, res.texture(d.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kGtaoHalf, res.texture(d.raw));
+        bind.image(slots::kOutImage, res.texture(d.out), GL_WRITE_ONLY, GL_RG16F);
         glUniform1f(denoise_.uniform("uDepthTolerance"), s.depthTolerance);
         const auto& desc = res.desc(d.out);
         denoise_.dispatchCovering(desc.width, desc.height);
@@ -87,9 +92,10 @@ AoData Gtao::add(rg::RenderGraph& graph, const GBufferData& g, const FrameInputs
       },
       [this, s](const UpsampleData& d, rg::PassResources& res) {
         upsample_.use();
-        glBindTextureUnit(0, res.texture(d.depth));
-        glBindTextureUnit(1, res.texture(d.half));
-        glBindImageTexture(0, res.texture(d.ao), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kDepth, res.texture(d.depth));
+        bind.texture(slots::kGtaoHalf, res.texture(d.half));
+        bind.image(slots::kOutImage, res.texture(d.ao), GL_WRITE_ONLY, GL_R8);
         glUniform1f(upsample_.uniform("uDepthTolerance"), s.depthTolerance);
         const auto& desc = res.desc(d.ao);
         upsample_.dispatchCovering(desc.width, desc.height);

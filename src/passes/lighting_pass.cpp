@@ -2,6 +2,7 @@
 #include "passes/lighting_pass.h"
 
 #include "passes/cloud_layout.h"
+#include "passes/slots.h"
 
 #include <array>
 #include <cmath>
@@ -132,30 +133,29 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
       },
       [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
                                                                             rg::PassResources& res) {
+        LightingParams block;
+        block.skyColor = params.skyColor;
+        block.writeSky = params.writeSky ? 1 : 0;
+        block.prefilteredMaxMip = static_cast<float>(mips - 1);
+        block.iblIntensity = intensity;
+        params_.update(block);
         program_.use();
-        const rg::TextureHandle inputs[] = {data.g.albedo,   data.g.normal,    data.g.material,
-                                            data.g.depth,    data.ao,          data.shadow,
-                                            data.irradiance, data.prefiltered, data.lut};
-        for (GLuint unit = 0; unit < 9; ++unit)
-          glBindTextureUnit(unit, res.texture(inputs[unit]));
-        glBindSampler(4, linearSampler_.id());
-        glBindSampler(5, shadowSampler_.id());
-        glBindSampler(6, cubeSampler_.id());
-        glBindSampler(7, cubeSampler_.id());
-        glBindSampler(8, linearSampler_.id());
-        glBindTextureUnit(kCloudShadowUnit, res.texture(data.cloudShadow));
-        glBindSampler(kCloudShadowUnit, linearSampler_.id());
-        glBindBufferBase(GL_UNIFORM_BUFFER, kCloudUboBinding, res.buffer(data.cloudParams));
-        glUniform1i(program_.uniform("uWriteSky"), params.writeSky ? 1 : 0);
-        glUniform3f(program_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
-        glUniform1f(program_.uniform("uPrefilteredMaxMip"), static_cast<float>(mips - 1));
-        glUniform1f(program_.uniform("uIblIntensity"), intensity);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kAlbedo, res.texture(data.g.albedo))
+            .texture(slots::kNormal, res.texture(data.g.normal))
+            .texture(slots::kMaterial, res.texture(data.g.material))
+            .texture(slots::kDepth, res.texture(data.g.depth))
+            .texture(slots::kAo, res.texture(data.ao), linearSampler_.id())
+            .texture(slots::kShadowMap, res.texture(data.shadow), shadowSampler_.id())
+            .texture(slots::kIrradiance, res.texture(data.irradiance), cubeSampler_.id())
+            .texture(slots::kPrefiltered, res.texture(data.prefiltered), cubeSampler_.id())
+            .texture(slots::kBrdfLut, res.texture(data.lut), linearSampler_.id())
+            .texture(slots::kCloudShadow, res.texture(data.cloudShadow), linearSampler_.id())
+            .uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))
+            .uniformBuffer(slots::kPassBlock, params_.id())
+            .image(slots::kOutImage, res.texture(data.hdr), GL_WRITE_ONLY, GL_RGBA16F);
         const auto& desc = res.desc(data.hdr);
-        glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         program_.dispatchCovering(desc.width, desc.height);
-        for (GLuint unit = 4; unit < 9; ++unit)
-          glBindSampler(unit, 0);
-        glBindSampler(kCloudShadowUnit, 0);
       });
   return d.hdr;
 }

@@ -1,12 +1,16 @@
 // DeferredLightingPass: compute pass turning the G-buffer, cascaded shadows, AO and the IBL maps
 // into the HDR target. IBL comes from DynamicSky (the sky helper) or constant fallbacks made here.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
+
+#include <cstddef>
+#include <cstdint>
 
 namespace terranaut::passes {
 
@@ -18,6 +22,18 @@ struct IblTextures {
   int prefilteredMips = 1;
   float intensity = 1.0f;
 };
+
+// std140 mirror of LightingParams (glsl/lighting/deferred.comp.glsl, binding slots::kPassBlock).
+struct LightingParams {
+  glm::vec3 skyColor{0.0f};
+  std::int32_t writeSky = 1; // fills the vec3's 16-byte slot
+  float prefilteredMaxMip = 0.0f;
+  float iblIntensity = 1.0f;
+  float pad[2]{};
+};
+static_assert(sizeof(LightingParams) == 32 && offsetof(LightingParams, writeSky) == 12 &&
+              offsetof(LightingParams, prefilteredMaxMip) == 16 &&
+              offsetof(LightingParams, iblIntensity) == 20);
 
 class DeferredLightingPass {
 public:
@@ -46,6 +62,7 @@ private:
   gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_, noCloudShadow_;
   gl::Buffer noCloudParams_; // zero cloud block: cShadowU.w = 0 reads as "no cloud shadow map"
   gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;
+  gl::UniformBlock<LightingParams> params_{"LightingParams"};
   IblTextures ibl_;
 };
 

@@ -2,6 +2,7 @@
 #include "passes/pattern_scene.h"
 
 #include "gl/debug_output.h"
+#include "passes/slots.h"
 
 #include <stdexcept>
 
@@ -27,7 +28,7 @@ void PatternScene::render() {
   {
     gl::ScopedDebugGroup g("Pattern.compute");
     patternProg_.use();
-    glBindImageTexture(0, pattern_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(slots::kOutImage, pattern_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     patternProg_.dispatchCovering(w_, h_);
   }
   {
@@ -47,9 +48,9 @@ void PatternScene::render() {
     // Image stores from the first dispatch must be visible to the texel fetches below.
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     compositeProg_.use();
-    glBindTextureUnit(0, pattern_.id());
-    glBindTextureUnit(1, triangle_.id());
-    glBindImageTexture(0, out_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    glBindTextureUnit(slots::kPattern, pattern_.id());
+    glBindTextureUnit(slots::kPatternTriangle, triangle_.id());
+    glBindImageTexture(slots::kOutImage, out_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
     compositeProg_.dispatchCovering(w_, h_);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
   }

@@ -26,13 +26,6 @@ struct AoData {
   rg::TextureHandle ao;
 };
 
-// The HDR scene colour (GL_RGBA16F, render size) on the blackboard, for the cloud passes, which still
-// look their inputs up there (PlanetClouds::addToGraph); every other pass takes handles.
-struct HdrData {
-  rg::TextureHandle hdr;
-  bool skyWritten = false; // unused by the frame; kept for the cloud tests
-};
-
 // Cloud shadow map (PlanetClouds::addShadowPass): RGBA16F Beer shadow map seen from the sun, and the
 // cloud parameter block holding its frame (glsl/clouds/shadow_sample.glsl). Lighting binds a
 // no-shadow fallback (DeferredLightingPass::noCloudShadow) when the clouds are off.
@@ -41,7 +34,7 @@ struct CloudShadowData {
   rg::BufferHandle params;
 };
 
-// The atmosphere's LUTs as this frame's handles (Atmosphere::addSkyPass publishes them), for passes
+// The atmosphere's LUTs as this frame's handles (Atmosphere::addSkyPass's lutsOut), for passes
 // lit or hazed through the atmosphere after the sky (the clouds).
 struct AtmosphereLutData {
   rg::TextureHandle transmittance, multiScat, skyView;

@@ -5,6 +5,7 @@
 #include "gl/caps.h"
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
+#include "passes/slots.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -157,8 +158,8 @@ void Renderer::render(const FrameInputs& in) {
   // Reverse-Z needs [0,1] clip depth; set every frame because other code shares the context.
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   updateUniforms(in);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, viewUbo_.id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, 1, shadowUbo_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kViewBlock, viewUbo_.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kShadowBlock, shadowUbo_.id());
 
   lastGraph_.reset(); // release last frame's graph before the pool hands its objects out again
   auto graph = std::make_unique<rg::RenderGraph>(runtime_);

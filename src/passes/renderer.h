@@ -120,8 +120,6 @@ private:
   void updateUniforms(const FrameInputs& in);
   GeometryBufferHandles importGeometry(rg::RenderGraph& graph) const;
   IblData skyIbl(rg::RenderGraph& graph, const FrameInputs& in);
-  rg::TextureHandle addClouds(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& gbuffer,
-                              const FrameInputs& in);
 
   RendererOptions options_;
   glm::ivec2 size_, renderSize_;

@@ -40,7 +40,7 @@ inline constexpr float kEarthAtmosphereKm = 40.0f;
 AtmosphereSettings earthLikeAtmosphere(float planetRadius, float atmosphereHeight = 12.0f,
                                        float earthKm = kEarthAtmosphereKm);
 
-// std140 mirror of AtmosphereBlock (glsl/lib/atmosphere.glsl, binding kAtmosphereUboBinding).
+// std140 mirror of AtmosphereBlock (glsl/lib/atmosphere.glsl, binding slots::kAtmosphereBlock).
 struct alignas(16) AtmosphereGpu {
   glm::vec4 radii;    // x bottom, y top, z sun angular radius, w sun disk scale
   glm::vec4 rayleigh; // rgb scattering, w scale height
@@ -52,7 +52,6 @@ struct alignas(16) AtmosphereGpu {
   glm::vec4 stars;    // x brightness, y sky cutoff, zw unused
 };
 static_assert(sizeof(AtmosphereGpu) == 8 * 16, "AtmosphereGpu must match the std140 block");
-inline constexpr unsigned kAtmosphereUboBinding = 2;
 
 AtmosphereGpu packAtmosphere(const AtmosphereSettings& s);
 

@@ -1,6 +1,9 @@
 // Taa: history management (resize, reset, ping-pong) and the single resolve dispatch.
 #include "passes/taa.h"
 
+#include "gl/bindings.h"
+#include "passes/slots.h"
+
 namespace terranaut::passes {
 
 Taa::Taa(const gl::ShaderLoader& loader, TaaSettings settings)
@@ -41,18 +44,17 @@ rg::TextureHandle Taa::add(rg::RenderGraph& graph, rg::TextureHandle hdr, const 
       },
       [this, valid = historyValid_, s = settings_](const Data& data, rg::PassResources& res) {
         resolve_.use();
-        glBindTextureUnit(0, res.texture(data.current));
-        glBindTextureUnit(1, res.texture(data.history));
-        glBindTextureUnit(2, res.texture(data.motion));
-        glBindTextureUnit(3, res.texture(data.depth));
-        glBindSampler(1, linear_.id());
-        glBindImageTexture(0, res.texture(data.out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kTaaCurrent, res.texture(data.current));
+        bind.texture(slots::kTaaHistory, res.texture(data.history), linear_.id());
+        bind.texture(slots::kMotion, res.texture(data.motion));
+        bind.texture(slots::kDepth, res.texture(data.depth));
+        bind.image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA16F);
         glUniform1i(resolve_.uniform("uHistoryValid"), valid ? 1 : 0);
         glUniform1f(resolve_.uniform("uBlend"), s.blend);
         glUniform1f(resolve_.uniform("uGamma"), s.gamma);
         glUniform1i(resolve_.uniform("uClip"), s.clip ? 1 : 0);
         resolve_.dispatchCovering(res.desc(data.out).width, res.desc(data.out).height);
-        glBindSampler(1, 0);
       });
   write_ = readIndex;
   historyValid_ = true;

@@ -69,7 +69,7 @@ Targets makeTargets(int w, int h, const std::vector<float>& depth, glm::vec4 col
   return t;
 }
 
-// The game's order in one graph: HDR target -> (optional sky) -> clouds via addToGraph.
+// The game's order in one graph: HDR target -> (optional sky, its LUTs) -> clouds.
 std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scene& s, Targets& t,
                                FrameInputs in) {
   const int w = t.hdr.desc().width, h = t.hdr.desc().height;
@@ -82,12 +82,11 @@ std::vector<float> renderFrame(PlanetClouds& clouds, Atmosphere* atm, const Scen
     rg::RenderGraph g(runtime);
     auto hdr = g.importTexture("hdr", t.hdr.desc(), t.hdr.id());
     auto depth = g.importTexture("depth", t.depth.desc(), t.depth.id());
+    AtmosphereLutData luts;
     if (atm)
-      hdr = atm->addSkyPass(g, hdr, depth);
-    g.blackboard().add<GBufferData>().depth = depth;
-    g.blackboard().add<HdrData>(HdrData{hdr, true});
+      hdr = atm->addSkyPass(g, hdr, depth, &luts);
     in.planetRadius = kRadius;
-    clouds.addToGraph(g, in, {w, h});
+    hdr = clouds.add(g, hdr, depth, atm ? &luts : nullptr, in, {w, h});
     g.execute();
   }
   glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
@@ -199,18 +198,15 @@ TEST(Clouds, NoCloudsLeavesTheHdrAndGraphUntouched) {
   rg::GraphRuntime runtime(backend, {.timing = rg::TimingMode::Off});
   rg::RenderGraph g(runtime);
   const auto hdr = g.importTexture("hdr", t.hdr.desc(), t.hdr.id());
-  g.blackboard().add<GBufferData>().depth = g.importTexture("depth", t.depth.desc(), t.depth.id());
-  g.blackboard().add<HdrData>(HdrData{hdr, true});
+  const auto depth = g.importTexture("depth", t.depth.desc(), t.depth.id());
   EXPECT_FALSE(clouds.addShadowPass(g, in).has_value());
-  clouds.addToGraph(g, in, {w, h});
+  EXPECT_EQ(clouds.add(g, hdr, depth, nullptr, in, {w, h}), hdr);
   EXPECT_EQ(g.passCount(), 0u);
-  EXPECT_EQ(g.blackboard().get<HdrData>().hdr, hdr);
   in.clouds = true;
   EXPECT_TRUE(clouds.addShadowPass(g, in).has_value());
   EXPECT_EQ(g.passCount(), 1u);
-  clouds.addToGraph(g, in, {w, h});
+  EXPECT_NE(clouds.add(g, hdr, depth, nullptr, in, {w, h}), hdr); // the write renamed it
   EXPECT_EQ(g.passCount(), 3u);
-  EXPECT_NE(g.blackboard().get<HdrData>().hdr, hdr); // the write renamed it
   EXPECT_NO_GL_ERRORS();
 }
 

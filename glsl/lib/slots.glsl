@@ -1,0 +1,71 @@
+// Every binding slot the render passes use, named once. C++ mirror: src/passes/slots.h;
+// tests/passes/slots_test.cpp checks that every #define here has the same value there, and
+// tools/check-slots.sh fails on a literal unit in src/passes/ or in a pass shader's layout line.
+// Units are per shader invocation: two passes may give one number two names, one pass may not.
+#ifndef LIB_SLOTS_GLSL
+#define LIB_SLOTS_GLSL
+
+// Uniform blocks (the renderer binds the view, shadow and atmosphere blocks once per frame).
+#define VIEW_BLOCK 0       // ViewBlock, lib/view_uniforms.glsl
+#define SHADOW_BLOCK 1     // ShadowBlock, shadow/cascades.glsl
+#define ATMOSPHERE_BLOCK 2 // AtmosphereBlock, lib/atmosphere.glsl
+#define CLOUD_BLOCK 3      // CloudBlock, clouds/cloud_layout.glsl
+#define PASS_BLOCK 4       // the running pass's own std140 parameter block
+
+// The image a full-screen compute pass writes (or reads and writes).
+#define OUT_IMAGE 0
+
+// G-buffer and what the lit passes read beside it (deferred lighting, debug views, TAA, GTAO, sky).
+#define GBUFFER_ALBEDO_UNIT 0
+#define GBUFFER_NORMAL_UNIT 1
+#define GBUFFER_MATERIAL_UNIT 2
+#define GBUFFER_DEPTH_UNIT 3 // reverse-Z
+#define GBUFFER_MOTION_UNIT 4
+#define AO_UNIT 5
+#define SHADOW_MAP_UNIT 6
+
+// Deferred lighting (lighting/deferred.comp.glsl).
+#define LIGHTING_IRRADIANCE_UNIT 7
+#define LIGHTING_PREFILTERED_UNIT 8
+#define LIGHTING_BRDF_LUT_UNIT 9
+#define CLOUD_SHADOW_UNIT 10 // clouds/shadow_sample.glsl
+
+// Debug views (debug/debug_view.comp.glsl).
+#define DEBUG_HDR_UNIT 7
+#define DEBUG_SKY_UNIT 8
+
+// Atmosphere LUTs (lib/atmosphere.glsl) and the sky's IBL bake (sky/*.comp.glsl).
+#define ATMOSPHERE_TRANSMITTANCE_UNIT 0
+#define ATMOSPHERE_MULTISCAT_UNIT 1
+#define ATMOSPHERE_SKY_VIEW_UNIT 2
+#define SKY_PANORAMA_UNIT 0
+#define SKY_SH_BUFFER 0
+
+// Clouds (clouds/*.comp.glsl).
+#define CLOUD_BASE_NOISE_UNIT 4
+#define CLOUD_DETAIL_NOISE_UNIT 5
+#define CLOUD_OVERLAY_UNIT 6
+#define CLOUD_PROBE_BUFFER 0        // shell_probe.comp.glsl (tests/passes/clouds_shell_test.cpp)
+#define CLOUD_PROBE_RESULT_BUFFER 1
+
+// GTAO (gtao/*.comp.glsl): the raw half-resolution term the denoise and the upsample read.
+#define GTAO_HALF_UNIT 0
+
+// TAA (post/taa.comp.glsl); motion and depth are the G-buffer's.
+#define TAA_CURRENT_UNIT 0
+#define TAA_HISTORY_UNIT 1
+
+// Bloom (post/bloom_*.comp.glsl): the source of a down or up step (the HDR or the coarser level),
+// and the chain the up steps add and the mix reads (the mix's HDR is HDR_UNIT).
+#define BLOOM_SOURCE_UNIT 0
+#define BLOOM_CHAIN_UNIT 1
+
+// Exposure and composite (exposure/*.comp.glsl, composite/composite.comp.glsl).
+#define HDR_UNIT 0
+#define EXPOSURE_STATE_BUFFER 0
+#define EXPOSURE_HISTOGRAM_BUFFER 1
+
+// Foundation pattern scene (pattern/*.comp.glsl).
+#define PATTERN_UNIT 0
+#define PATTERN_TRIANGLE_UNIT 1
+#endif

@@ -1,0 +1,142 @@
+// Binding slots named once: every #define of glsl/lib/slots.glsl equals its C++ mirror in
+// src/passes/slots.h (and no slot is missing on either side of the table), the driver reports the
+// named units for the shaders' samplers, and LightingParams' std140 offsets match the C++ struct.
+#include "common/gl_test_context.h"
+#include "common/test_paths.h"
+#include "gl/debug_output.h"
+#include "gl/program.h"
+#include "passes/lighting_pass.h"
+#include "passes/slots.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+
+namespace terranaut::testing {
+namespace {
+namespace slots = passes::slots;
+
+std::map<std::string, unsigned> glslDefines(const char* file) {
+  std::ifstream f(sourceDir() / "glsl" / file);
+  EXPECT_TRUE(f) << file;
+  const std::regex line(R"(^\s*#define\s+(\w+)\s+(\d+)\b)");
+  std::map<std::string, unsigned> out;
+  for (std::string s; std::getline(f, s);) {
+    std::smatch m;
+    if (std::regex_search(s, m, line))
+      out[m[1]] = static_cast<unsigned>(std::stoul(m[2]));
+  }
+  return out;
+}
+
+TEST(Slots, GlslDefinesMatchTheCppMirror) {
+  const std::map<std::string, unsigned> mirror = {
+      {"VIEW_BLOCK", slots::kViewBlock},
+      {"SHADOW_BLOCK", slots::kShadowBlock},
+      {"ATMOSPHERE_BLOCK", slots::kAtmosphereBlock},
+      {"CLOUD_BLOCK", slots::kCloudBlock},
+      {"PASS_BLOCK", slots::kPassBlock},
+      {"OUT_IMAGE", slots::kOutImage},
+      {"GBUFFER_ALBEDO_UNIT", slots::kAlbedo},
+      {"GBUFFER_NORMAL_UNIT", slots::kNormal},
+      {"GBUFFER_MATERIAL_UNIT", slots::kMaterial},
+      {"GBUFFER_DEPTH_UNIT", slots::kDepth},
+      {"GBUFFER_MOTION_UNIT", slots::kMotion},
+      {"AO_UNIT", slots::kAo},
+      {"SHADOW_MAP_UNIT", slots::kShadowMap},
+      {"LIGHTING_IRRADIANCE_UNIT", slots::kIrradiance},
+      {"LIGHTING_PREFILTERED_UNIT", slots::kPrefiltered},
+      {"LIGHTING_BRDF_LUT_UNIT", slots::kBrdfLut},
+      {"CLOUD_SHADOW_UNIT", slots::kCloudShadow},
+      {"DEBUG_HDR_UNIT", slots::kDebugHdr},
+      {"DEBUG_SKY_UNIT", slots::kDebugSky},
+      {"ATMOSPHERE_TRANSMITTANCE_UNIT", slots::kTransmittanceLut},
+      {"ATMOSPHERE_MULTISCAT_UNIT", slots::kMultiScatLut},
+      {"ATMOSPHERE_SKY_VIEW_UNIT", slots::kSkyViewLut},
+      {"SKY_PANORAMA_UNIT", slots::kPanorama},
+      {"SKY_SH_BUFFER", slots::kShBuffer},
+      {"CLOUD_BASE_NOISE_UNIT", slots::kCloudBaseNoise},
+      {"CLOUD_DETAIL_NOISE_UNIT", slots::kCloudDetailNoise},
+      {"CLOUD_OVERLAY_UNIT", slots::kCloudOverlay},
+      {"CLOUD_PROBE_BUFFER", slots::kCloudProbeBuffer},
+      {"CLOUD_PROBE_RESULT_BUFFER", slots::kCloudProbeResultBuffer},
+      {"GTAO_HALF_UNIT", slots::kGtaoHalf},
+      {"TAA_CURRENT_UNIT", slots::kTaaCurrent},
+      {"TAA_HISTORY_UNIT", slots::kTaaHistory},
+      {"BLOOM_SOURCE_UNIT", slots::kBloomSource},
+      {"BLOOM_CHAIN_UNIT", slots::kBloomChain},
+      {"HDR_UNIT", slots::kHdr},
+      {"EXPOSURE_STATE_BUFFER", slots::kExposureState},
+      {"EXPOSURE_HISTOGRAM_BUFFER", slots::kExposureHistogram},
+      {"PATTERN_UNIT", slots::kPattern},
+      {"PATTERN_TRIANGLE_UNIT", slots::kPatternTriangle},
+  };
+  EXPECT_EQ(glslDefines("lib/slots.glsl"), mirror);
+}
+
+// The unit the linked program gives a sampler uniform (its layout(binding) after the preprocessor).
+GLint samplerUnit(const gl::Program& p, const char* name) {
+  const GLint loc = glGetUniformLocation(p.id(), name);
+  EXPECT_GE(loc, 0) << name;
+  GLint unit = -1;
+  if (loc >= 0)
+    glGetUniformiv(p.id(), loc, &unit);
+  return unit;
+}
+
+TEST(Slots, ShadersSampleAtTheNamedUnits) {
+  REQUIRE_GL();
+  const gl::Program lighting = gl::Program::compute(shaderLoader(), "lighting/deferred.comp.glsl");
+  EXPECT_EQ(samplerUnit(lighting, "uAlbedo"), GLint(slots::kAlbedo));
+  EXPECT_EQ(samplerUnit(lighting, "uNormal"), GLint(slots::kNormal));
+  EXPECT_EQ(samplerUnit(lighting, "uMaterial"), GLint(slots::kMaterial));
+  EXPECT_EQ(samplerUnit(lighting, "uDepth"), GLint(slots::kDepth));
+  EXPECT_EQ(samplerUnit(lighting, "uAo"), GLint(slots::kAo));
+  EXPECT_EQ(samplerUnit(lighting, "uShadow"), GLint(slots::kShadowMap));
+  EXPECT_EQ(samplerUnit(lighting, "uIrradiance"), GLint(slots::kIrradiance));
+  EXPECT_EQ(samplerUnit(lighting, "uPrefiltered"), GLint(slots::kPrefiltered));
+  EXPECT_EQ(samplerUnit(lighting, "uBrdfLut"), GLint(slots::kBrdfLut));
+  EXPECT_EQ(samplerUnit(lighting, "uCloudShadow"), GLint(slots::kCloudShadow));
+  const gl::Program debug = gl::Program::compute(shaderLoader(), "debug/debug_view.comp.glsl");
+  EXPECT_EQ(samplerUnit(debug, "uDepth"), GLint(slots::kDepth));
+  EXPECT_EQ(samplerUnit(debug, "uMotion"), GLint(slots::kMotion));
+  EXPECT_EQ(samplerUnit(debug, "uHdr"), GLint(slots::kDebugHdr));
+  EXPECT_EQ(samplerUnit(debug, "uSky"), GLint(slots::kDebugSky));
+  const gl::Program taa = gl::Program::compute(shaderLoader(), "post/taa.comp.glsl");
+  EXPECT_EQ(samplerUnit(taa, "uCurrent"), GLint(slots::kTaaCurrent));
+  EXPECT_EQ(samplerUnit(taa, "uHistory"), GLint(slots::kTaaHistory));
+  EXPECT_EQ(samplerUnit(taa, "uMotion"), GLint(slots::kMotion));
+  EXPECT_EQ(samplerUnit(taa, "uDepth"), GLint(slots::kDepth));
+  EXPECT_NO_GL_ERRORS();
+}
+
+TEST(Slots, LightingParamsMatchTheStd140Block) {
+  REQUIRE_GL();
+  const gl::Program p = gl::Program::compute(shaderLoader(), "lighting/deferred.comp.glsl");
+  const GLuint block = glGetProgramResourceIndex(p.id(), GL_UNIFORM_BLOCK, "LightingParams");
+  ASSERT_NE(block, GL_INVALID_INDEX);
+  const GLenum props[] = {GL_BUFFER_BINDING, GL_BUFFER_DATA_SIZE};
+  GLint values[2] = {};
+  glGetProgramResourceiv(p.id(), GL_UNIFORM_BLOCK, block, 2, props, 2, nullptr, values);
+  EXPECT_EQ(values[0], GLint(slots::kPassBlock));
+  EXPECT_EQ(values[1], GLint(sizeof(passes::LightingParams)));
+  const auto offset = [&](const char* name) {
+    const GLuint u = glGetProgramResourceIndex(p.id(), GL_UNIFORM, name);
+    EXPECT_NE(u, GL_INVALID_INDEX) << name;
+    const GLenum prop = GL_OFFSET;
+    GLint off = -1;
+    glGetProgramResourceiv(p.id(), GL_UNIFORM, u, 1, &prop, 1, nullptr, &off);
+    return off;
+  };
+  EXPECT_EQ(offset("uSkyColor"), GLint(offsetof(passes::LightingParams, skyColor)));
+  EXPECT_EQ(offset("uWriteSky"), GLint(offsetof(passes::LightingParams, writeSky)));
+  EXPECT_EQ(offset("uPrefilteredMaxMip"), GLint(offsetof(passes::LightingParams, prefilteredMaxMip)));
+  EXPECT_EQ(offset("uIblIntensity"), GLint(offsetof(passes::LightingParams, iblIntensity)));
+  EXPECT_NO_GL_ERRORS();
+}
+
+} // namespace
+} // namespace terranaut::testing
