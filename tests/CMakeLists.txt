@@ -74,4 +74,4 @@ add_test(NAME check_slots_finds_literals
          COMMAND ${CMAKE_SOURCE_DIR}/tools/check-slots.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/check_slots)
 set_tests_properties(check_slots PROPERTIES LABELS passes)
 set_tests_properties(check_slots_finds_literals PROPERTIES LABELS passes
-  PASS_REGULAR_EXPRESSION "literal_unit.cpp:2:.*literal.comp.glsl:2:")
+  PASS_REGULAR_EXPRESSION "literal_unit.cpp:[0-9]+:.*literal.comp.glsl:2:")

@@ -6,11 +6,11 @@
 // so it gets no weight: clouds never bleed over near geometry. A nearer one stopped early (less
 // cloud, never wrong cloud) and is the fallback when nothing matches.
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "clouds/cloud_layout.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 layout(binding = CLOUD_OVERLAY_UNIT) uniform sampler2D uOverlay;
 
 // d: this pixel's depth, t: the texel's ray depth (reverse-Z: larger is nearer, 0 = background).

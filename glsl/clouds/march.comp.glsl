@@ -6,6 +6,7 @@
 // Sun light at each sample comes through the atmosphere's transmittance LUT (reddened where it
 // grazes); the cloud is then seen through the air between it and the camera (aerial perspective from
 // the same LUTs), so distant clouds melt into the horizon sky instead of standing as a grey wall.
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/noise.glsl"
 #include "lib/view_uniforms.glsl"
@@ -17,7 +18,6 @@
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOverlay;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 float hg(float c, float g) {
   float d = 1.0 + g * g - 2.0 * g * c;

@@ -1,15 +1,12 @@
 #version 450 core
 // Debug views (--view): replaces the composite, showing one intermediate as an sRGB image.
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/color.glsl"
 #include "lib/octahedral.glsl"
 #include "shadow/cascades.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = GBUFFER_ALBEDO_UNIT) uniform sampler2D uAlbedo;
-layout(binding = GBUFFER_NORMAL_UNIT) uniform sampler2D uNormal;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
-layout(binding = GBUFFER_MOTION_UNIT) uniform sampler2D uMotion;
 layout(binding = AO_UNIT) uniform sampler2D uAo;
 layout(binding = SHADOW_MAP_UNIT) uniform sampler2DArrayShadow uShadow;
 layout(binding = DEBUG_HDR_UNIT) uniform sampler2D uHdr;

@@ -6,11 +6,11 @@
 // The flatten brush adds its plane: a disc where the plane cuts the sphere, with a bright rim, drawn
 // fainter where the terrain hides it so the whole cut stays readable.
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth; // reverse-Z: 0 = infinitely far
 uniform vec4 uSphere;                         // xyz centre, w radius
 uniform vec3 uColor;
 uniform float uAlpha;

@@ -2,13 +2,12 @@
 // GTAO horizon search (Jimenez et al. 2016), one invocation per half-res pixel: per slice, march both
 // directions for the highest horizon, clamp to the normal's hemisphere and integrate the cosine-
 // weighted visible arc analytically. Output r = visibility, g = view distance (0 = sky).
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/octahedral.glsl"
 #include "gtao/gtao_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
-layout(binding = GBUFFER_NORMAL_UNIT) uniform sampler2D uNormal;
 layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
 uniform int uSlices;
 uniform int uSteps;           // per side

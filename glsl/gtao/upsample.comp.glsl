@@ -1,11 +1,11 @@
 #version 450 core
 // GTAO depth-aware upsample to full res: bilinear weights over the 2x2 half-res neighbours times a
 // view-distance similarity weight, falling back to the closest-distance neighbour across edges.
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "gtao/gtao_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 layout(binding = GTAO_HALF_UNIT) uniform sampler2D uHalf; // r = visibility, g = view distance of texel 2q
 layout(binding = OUT_IMAGE, r8) uniform writeonly image2D uOut;
 uniform float uDepthTolerance;

@@ -41,10 +41,11 @@
 #define SKY_PANORAMA_UNIT 0
 #define SKY_SH_BUFFER 0
 
-// Clouds (clouds/*.comp.glsl).
-#define CLOUD_BASE_NOISE_UNIT 4
-#define CLOUD_DETAIL_NOISE_UNIT 5
-#define CLOUD_OVERLAY_UNIT 6
+// Clouds (clouds/*.comp.glsl): above the G-buffer's units, which lib/gbuffer.glsl declares in the
+// same shaders (two sampler types on one unit is an error where both are active).
+#define CLOUD_BASE_NOISE_UNIT 11
+#define CLOUD_DETAIL_NOISE_UNIT 12
+#define CLOUD_OVERLAY_UNIT 13
 #define CLOUD_PROBE_BUFFER 0        // shell_probe.comp.glsl (tests/passes/clouds_shell_test.cpp)
 #define CLOUD_PROBE_RESULT_BUFFER 1
 

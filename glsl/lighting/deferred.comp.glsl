@@ -2,6 +2,7 @@
 // Deferred lighting: sun (GGX + Lambert, cascaded shadows, cloud shadows) + IBL diffuse/specular with
 // AO, into the HDR target. Sky pixels (depth == 0) are left as the sky pass wrote them, or get uSkyColor.
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 #include "lib/octahedral.glsl"
@@ -10,10 +11,6 @@
 #include "clouds/shadow_sample.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = GBUFFER_ALBEDO_UNIT) uniform sampler2D uAlbedo;
-layout(binding = GBUFFER_NORMAL_UNIT) uniform sampler2D uNormal;
-layout(binding = GBUFFER_MATERIAL_UNIT) uniform sampler2D uMaterial;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 layout(binding = AO_UNIT) uniform sampler2D uAo;
 layout(binding = SHADOW_MAP_UNIT) uniform sampler2DArrayShadow uShadow;
 layout(binding = LIGHTING_IRRADIANCE_UNIT) uniform samplerCube uIrradiance;

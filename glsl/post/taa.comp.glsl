@@ -2,13 +2,12 @@
 // TAA resolve: reproject the history with the G-buffer motion (dilated to the closest depth in 3x3),
 // clip it to the current 3x3 neighbourhood's variance box in YCoCg, blend 1/(1+luma)-weighted.
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = TAA_CURRENT_UNIT) uniform sampler2D uCurrent;
 layout(binding = TAA_HISTORY_UNIT) uniform sampler2D uHistory; // bilinear, clamp to edge
-layout(binding = GBUFFER_MOTION_UNIT) uniform sampler2D uMotion;  // current - previous, UV units
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;   // reverse-Z
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
 uniform int uHistoryValid;
 uniform float uBlend;   // weight of the current frame

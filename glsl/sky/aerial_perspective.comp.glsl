@@ -3,6 +3,7 @@
 // ray-marched per pixel with the LUTs (a 12-unit atmosphere is thin enough that a froxel volume
 // would not pay for itself at these resolutions).
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #include "lib/view_uniforms.glsl"
@@ -11,7 +12,6 @@
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 void main() {
   COMPUTE_TEXEL(p, size, uHdr);

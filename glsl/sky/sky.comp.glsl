@@ -2,13 +2,13 @@
 // Sky pass: background pixels (reverse-Z depth == 0) get sky radiance from the sky-view LUT, the
 // transmittance-tinted sun disk and stars where the sky is dark. Geometry pixels are left untouched.
 #include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #include "lib/view_uniforms.glsl"
 #include "sky/sky_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
-layout(binding = GBUFFER_DEPTH_UNIT) uniform sampler2D uDepth;
 
 void main() {
   COMPUTE_TEXEL(p, size, uHdr);

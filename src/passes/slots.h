@@ -42,9 +42,9 @@ inline constexpr GLuint kPanorama = 0;         // SKY_PANORAMA_UNIT
 inline constexpr GLuint kShBuffer = 0;         // SKY_SH_BUFFER
 
 // Clouds (the march reads depth at kDepth).
-inline constexpr GLuint kCloudBaseNoise = 4;         // CLOUD_BASE_NOISE_UNIT
-inline constexpr GLuint kCloudDetailNoise = 5;       // CLOUD_DETAIL_NOISE_UNIT
-inline constexpr GLuint kCloudOverlay = 6;           // CLOUD_OVERLAY_UNIT
+inline constexpr GLuint kCloudBaseNoise = 11;        // CLOUD_BASE_NOISE_UNIT
+inline constexpr GLuint kCloudDetailNoise = 12;      // CLOUD_DETAIL_NOISE_UNIT
+inline constexpr GLuint kCloudOverlay = 13;          // CLOUD_OVERLAY_UNIT
 inline constexpr GLuint kCloudProbeBuffer = 0;       // CLOUD_PROBE_BUFFER
 inline constexpr GLuint kCloudProbeResultBuffer = 1; // CLOUD_PROBE_RESULT_BUFFER
 
