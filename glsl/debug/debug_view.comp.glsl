@@ -12,10 +12,13 @@ layout(binding = SHADOW_MAP_UNIT) uniform sampler2DArrayShadow uShadow;
 layout(binding = DEBUG_HDR_UNIT) uniform sampler2D uHdr;
 layout(binding = DEBUG_SKY_UNIT) uniform sampler2D uSky;
 layout(binding = OUT_IMAGE, rgba8) uniform writeonly image2D uOut;
-uniform int uDebugView;       // DebugView enum value (frame_inputs.h)
-uniform int uHasSky;
-uniform vec3 uSkyColor;  // shown by `sky` when no sky pass ran
-uniform float uLitExposure;
+// Mirror: passes::DebugViewParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform DebugViewParams {
+  int uDebugView; // DebugView enum value (frame_inputs.h)
+  int uHasSky;
+  float uLitExposure;
+  vec3 uSkyColor; // shown by `sky` when no sky pass ran
+};
 
 // Mirrors of passes::DebugView.
 const int kAlbedo = 1, kNormal = 2, kDepth = 3, kShadow = 4, kCascades = 5, kSky = 6, kLit = 7, kAo = 8,

@@ -6,14 +6,17 @@
 layout(local_size_x = 256) in;
 layout(std430, binding = EXPOSURE_HISTOGRAM_BUFFER) readonly buffer Histogram { uint bins[]; };
 layout(std430, binding = EXPOSURE_STATE_BUFFER) buffer Exposure { ExposureState state; };
-uniform float uLowPercentile;  // ignore the darkest fraction
-uniform float uHighPercentile; // and everything above this fraction
-uniform float uKey;            // target luminance after exposure
-uniform float uMinExposure;
-uniform float uMaxExposure;
-uniform float uAlpha;          // 1 - exp(-dt / tau)
-uniform int uAuto;
-uniform float uFixedExposure;
+// Mirror: passes::AdaptParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform AdaptParams {
+  float uLowPercentile;  // ignore the darkest fraction
+  float uHighPercentile; // and everything above this fraction
+  float uKey;            // target luminance after exposure
+  float uMinExposure;
+  float uMaxExposure;
+  float uAlpha;          // 1 - exp(-dt / tau)
+  int uAuto;
+  float uFixedExposure;
+};
 shared float sCount[kHistogramBins];
 
 void main() {

@@ -9,10 +9,13 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = TAA_CURRENT_UNIT) uniform sampler2D uCurrent;
 layout(binding = TAA_HISTORY_UNIT) uniform sampler2D uHistory; // bilinear, clamp to edge
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
-uniform int uHistoryValid;
-uniform float uBlend;   // weight of the current frame
-uniform float uGamma;   // variance box half-size in standard deviations
-uniform int uClip;      // 0 disables the neighbourhood clip (tests show the ghost it prevents)
+// Mirror: passes::TaaParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform TaaParams {
+  int uHistoryValid;
+  float uBlend; // weight of the current frame
+  float uGamma; // variance box half-size in standard deviations
+  int uClip;    // 0 disables the neighbourhood clip (tests show the ghost it prevents)
+};
 
 vec3 toYCoCg(vec3 c) {
   return vec3(dot(c, vec3(0.25, 0.5, 0.25)), dot(c, vec3(0.5, 0.0, -0.5)), dot(c, vec3(-0.25, 0.5, -0.25)));

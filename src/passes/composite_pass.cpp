@@ -78,10 +78,13 @@ rg::TextureHandle CompositePass::addDebugView(rg::RenderGraph& graph, DebugView 
             .texture(slots::kDebugHdr, res.texture(data.hdr))
             .texture(slots::kDebugSky, res.texture(data.hdr)) // the sky view shows the HDR where depth == 0
             .image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA8);
-        glUniform1i(debug_.uniform("uDebugView"), static_cast<int>(view));
-        glUniform1i(debug_.uniform("uHasSky"), params.hasSky ? 1 : 0);
-        glUniform3f(debug_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
-        glUniform1f(debug_.uniform("uLitExposure"), params.litExposure);
+        DebugViewParams block;
+        block.view = static_cast<int>(view);
+        block.hasSky = params.hasSky ? 1 : 0;
+        block.litExposure = params.litExposure;
+        block.skyColor = params.skyColor;
+        debugParams_.update(block);
+        bind.uniformBuffer(slots::kPassBlock, debugParams_.id());
         const auto& desc = res.desc(data.out);
         debug_.dispatchCovering(desc.width, desc.height);
       });

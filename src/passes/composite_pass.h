@@ -1,8 +1,10 @@
 // CompositePass: the last pass of the frame, exposure x HDR -> tonemap -> sRGB into the imported
 // RGBA8 output; or, for --view, the debug-view pass that shows one intermediate instead.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -28,6 +30,7 @@ private:
                                  rg::TextureHandle output, Params params);
   gl::Program composite_, debug_;
   gl::Sampler shadowSampler_, linearSampler_;
+  gl::UniformBlock<DebugViewParams> debugParams_{"debugView.params"};
 };
 
 } // namespace terranaut::passes

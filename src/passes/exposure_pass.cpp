@@ -71,14 +71,9 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
         adaptProg_.use();
         gl::ScopedBindings bind;
         const MeteringParams& m = settings.metering;
-        glUniform1f(adaptProg_.uniform("uLowPercentile"), m.lowPercentile);
-        glUniform1f(adaptProg_.uniform("uHighPercentile"), m.highPercentile);
-        glUniform1f(adaptProg_.uniform("uKey"), m.key);
-        glUniform1f(adaptProg_.uniform("uMinExposure"), m.minExposure);
-        glUniform1f(adaptProg_.uniform("uMaxExposure"), m.maxExposure);
-        glUniform1f(adaptProg_.uniform("uAlpha"), alpha);
-        glUniform1i(adaptProg_.uniform("uAuto"), settings.autoExposure ? 1 : 0);
-        glUniform1f(adaptProg_.uniform("uFixedExposure"), settings.fixedExposure);
+        adaptParams_.update({m.lowPercentile, m.highPercentile, m.key, m.minExposure, m.maxExposure, alpha,
+                             settings.autoExposure ? 1 : 0, settings.fixedExposure});
+        bind.uniformBuffer(slots::kPassBlock, adaptParams_.id());
         bind.storageBuffer(slots::kExposureHistogram, res.buffer(d.hist));
         bind.storageBuffer(slots::kExposureState, res.buffer(d.state));
         glDispatchCompute(1, 1, 1);

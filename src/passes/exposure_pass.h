@@ -1,9 +1,11 @@
 // AutoExposurePass: histogram + metering/adaptation compute passes over the lit HDR. The exposure
 // and histogram SSBOs persist across frames and are imported into each frame's graph.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/buffer.h"
 #include "gl/program.h"
 #include "passes/exposure_reference.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -31,6 +33,7 @@ public:
 
 private:
   gl::Program histogramProg_, adaptProg_;
+  gl::UniformBlock<AdaptParams> adaptParams_{"exposure.adaptParams"};
   gl::Buffer state_, histogram_;
 };
 

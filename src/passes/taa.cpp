@@ -50,10 +50,8 @@ rg::TextureHandle Taa::add(rg::RenderGraph& graph, rg::TextureHandle hdr, const 
         bind.texture(slots::kMotion, res.texture(data.motion));
         bind.texture(slots::kDepth, res.texture(data.depth));
         bind.image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA16F);
-        glUniform1i(resolve_.uniform("uHistoryValid"), valid ? 1 : 0);
-        glUniform1f(resolve_.uniform("uBlend"), s.blend);
-        glUniform1f(resolve_.uniform("uGamma"), s.gamma);
-        glUniform1i(resolve_.uniform("uClip"), s.clip ? 1 : 0);
+        params_.update({valid ? 1 : 0, s.blend, s.gamma, s.clip ? 1 : 0});
+        bind.uniformBuffer(slots::kPassBlock, params_.id());
         resolve_.dispatchCovering(res.desc(data.out).width, res.desc(data.out).height);
       });
   write_ = readIndex;

@@ -2,9 +2,11 @@
 // pair (ping-pong, imported into the graph) with the G-buffer motion, clips it to the current frame's
 // YCoCg variance box and blends; the resolved history is the new HDR.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -32,6 +34,7 @@ private:
   TaaSettings settings_;
   gl::Program resolve_;
   gl::Sampler linear_;
+  gl::UniformBlock<TaaParams> params_{"taa.params"};
   gl::Texture history_[2];
   int write_ = 0; // history_[write_] is written this frame, the other one read
   glm::ivec2 size_{0};

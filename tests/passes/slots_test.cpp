@@ -1,16 +1,19 @@
 // Binding slots named once: every #define of glsl/lib/slots.glsl equals its C++ mirror in
 // src/passes/slots.h (and no slot is missing on either side of the table), the driver reports the
-// named units for the shaders' samplers, and LightingParams' std140 offsets match the C++ struct.
+// named units for the shaders' samplers, and every per-pass std140 block matches its C++ mirror.
 #include "common/gl_test_context.h"
 #include "common/test_paths.h"
 #include "gl/debug_output.h"
 #include "gl/program.h"
 #include "passes/lighting_pass.h"
+#include "passes/pass_params.h"
 #include "passes/slots.h"
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <regex>
 #include <string>
@@ -113,28 +116,77 @@ TEST(Slots, ShadersSampleAtTheNamedUnits) {
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(Slots, LightingParamsMatchTheStd140Block) {
-  REQUIRE_GL();
-  const gl::Program p = gl::Program::compute(shaderLoader(), "lighting/deferred.comp.glsl");
-  const GLuint block = glGetProgramResourceIndex(p.id(), GL_UNIFORM_BLOCK, "LightingParams");
-  ASSERT_NE(block, GL_INVALID_INDEX);
+// Binding, size and member offsets of a program's std140 parameter block, from the driver.
+struct BlockLayout {
+  GLint binding = -1, size = -1;
+  std::map<std::string, GLint> offsets;
+};
+BlockLayout blockLayout(const char* shader, const char* block, std::initializer_list<const char*> members) {
+  const gl::Program p = gl::Program::compute(shaderLoader(), shader);
+  BlockLayout out;
+  const GLuint index = glGetProgramResourceIndex(p.id(), GL_UNIFORM_BLOCK, block);
+  EXPECT_NE(index, GL_INVALID_INDEX) << block;
   const GLenum props[] = {GL_BUFFER_BINDING, GL_BUFFER_DATA_SIZE};
-  GLint values[2] = {};
-  glGetProgramResourceiv(p.id(), GL_UNIFORM_BLOCK, block, 2, props, 2, nullptr, values);
-  EXPECT_EQ(values[0], GLint(slots::kPassBlock));
-  EXPECT_EQ(values[1], GLint(sizeof(passes::LightingParams)));
-  const auto offset = [&](const char* name) {
+  GLint values[2] = {-1, -1};
+  glGetProgramResourceiv(p.id(), GL_UNIFORM_BLOCK, index, 2, props, 2, nullptr, values);
+  out.binding = values[0];
+  out.size = values[1];
+  for (const char* name : members) {
     const GLuint u = glGetProgramResourceIndex(p.id(), GL_UNIFORM, name);
     EXPECT_NE(u, GL_INVALID_INDEX) << name;
     const GLenum prop = GL_OFFSET;
     GLint off = -1;
     glGetProgramResourceiv(p.id(), GL_UNIFORM, u, 1, &prop, 1, nullptr, &off);
-    return off;
-  };
-  EXPECT_EQ(offset("uSkyColor"), GLint(offsetof(passes::LightingParams, skyColor)));
-  EXPECT_EQ(offset("uWriteSky"), GLint(offsetof(passes::LightingParams, writeSky)));
-  EXPECT_EQ(offset("uPrefilteredMaxMip"), GLint(offsetof(passes::LightingParams, prefilteredMaxMip)));
-  EXPECT_EQ(offset("uIblIntensity"), GLint(offsetof(passes::LightingParams, iblIntensity)));
+    out.offsets[name] = off;
+  }
+  return out;
+}
+
+TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
+  REQUIRE_GL();
+  using passes::LightingParams, passes::TaaParams, passes::DebugViewParams, passes::AdaptParams;
+  const auto o = [](std::size_t v) { return static_cast<GLint>(v); };
+  const BlockLayout lighting = blockLayout("lighting/deferred.comp.glsl", "LightingParams",
+                                           {"uSkyColor", "uWriteSky", "uPrefilteredMaxMip", "uIblIntensity"});
+  EXPECT_EQ(lighting.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(lighting.size, o(sizeof(LightingParams)));
+  EXPECT_EQ(lighting.offsets, (std::map<std::string, GLint>{
+                                  {"uSkyColor", o(offsetof(LightingParams, skyColor))},
+                                  {"uWriteSky", o(offsetof(LightingParams, writeSky))},
+                                  {"uPrefilteredMaxMip", o(offsetof(LightingParams, prefilteredMaxMip))},
+                                  {"uIblIntensity", o(offsetof(LightingParams, iblIntensity))}}));
+  const BlockLayout taa =
+      blockLayout("post/taa.comp.glsl", "TaaParams", {"uHistoryValid", "uBlend", "uGamma", "uClip"});
+  EXPECT_EQ(taa.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(taa.size, o(sizeof(TaaParams)));
+  EXPECT_EQ(taa.offsets,
+            (std::map<std::string, GLint>{{"uHistoryValid", o(offsetof(TaaParams, historyValid))},
+                                          {"uBlend", o(offsetof(TaaParams, blend))},
+                                          {"uGamma", o(offsetof(TaaParams, gamma))},
+                                          {"uClip", o(offsetof(TaaParams, clip))}}));
+  const BlockLayout debug = blockLayout("debug/debug_view.comp.glsl", "DebugViewParams",
+                                        {"uDebugView", "uHasSky", "uLitExposure", "uSkyColor"});
+  EXPECT_EQ(debug.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(debug.size, o(sizeof(DebugViewParams)));
+  EXPECT_EQ(debug.offsets,
+            (std::map<std::string, GLint>{{"uDebugView", o(offsetof(DebugViewParams, view))},
+                                          {"uHasSky", o(offsetof(DebugViewParams, hasSky))},
+                                          {"uLitExposure", o(offsetof(DebugViewParams, litExposure))},
+                                          {"uSkyColor", o(offsetof(DebugViewParams, skyColor))}}));
+  const BlockLayout adapt = blockLayout("exposure/adapt.comp.glsl", "AdaptParams",
+                                        {"uLowPercentile", "uHighPercentile", "uKey", "uMinExposure",
+                                         "uMaxExposure", "uAlpha", "uAuto", "uFixedExposure"});
+  EXPECT_EQ(adapt.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(adapt.size, o(sizeof(AdaptParams)));
+  EXPECT_EQ(adapt.offsets,
+            (std::map<std::string, GLint>{{"uLowPercentile", o(offsetof(AdaptParams, lowPercentile))},
+                                          {"uHighPercentile", o(offsetof(AdaptParams, highPercentile))},
+                                          {"uKey", o(offsetof(AdaptParams, key))},
+                                          {"uMinExposure", o(offsetof(AdaptParams, minExposure))},
+                                          {"uMaxExposure", o(offsetof(AdaptParams, maxExposure))},
+                                          {"uAlpha", o(offsetof(AdaptParams, alpha))},
+                                          {"uAuto", o(offsetof(AdaptParams, autoExposure))},
+                                          {"uFixedExposure", o(offsetof(AdaptParams, fixedExposure))}}));
   EXPECT_NO_GL_ERRORS();
 }
 
