@@ -18,6 +18,9 @@ nlohmann::json vec3Json(glm::vec3 v) {
 
 // Spawn facing away from the sun's azimuth reference (world X), so the first view is lit from behind.
 const glm::vec3 kSpawnHeadingHint{-1.0f, 0.0f, 0.0f};
+// ...turned this far left (rad) of it, so the sun comes from behind the right shoulder and the
+// astronaut's shadow falls ahead and to the left, in view beside the feet (issue 16).
+constexpr float kSpawnSunSide = -0.7f;
 
 } // namespace
 
@@ -43,7 +46,8 @@ void Simulation::respawn() {
   // low first (more horizon). Failing that, the first facing whose crosshair meets any ground.
   const glm::vec3 up = glm::normalize(spawn.up);
   auto place = [&](int k, float pitch) {
-    const float turn = (k % 2 == 1 ? 1.0f : -1.0f) * static_cast<float>((k + 1) / 2) * 0.785398163f;
+    const float turn =
+        kSpawnSunSide + (k % 2 == 1 ? 1.0f : -1.0f) * static_cast<float>((k + 1) / 2) * 0.785398163f;
     controller_.placeAt(density_, spawn.up,
                         rotateAbout(transportTangent(kSpawnHeadingHint, up, {0, 1, 0}), up, turn));
     const ControllerState& s = controller_.state();

@@ -38,8 +38,8 @@ TEST(Sun, TiltIsConstantEverywhereIncludingWorldXPoles) {
   }
   // Southern hemisphere: still overhead locally although below the world horizon.
   glm::vec3 south(0.0f, -1.0f, 0.0f);
-  EXPECT_LT(towardSun(south).y, -0.8f);
-  EXPECT_GT(glm::dot(towardSun(south), south), 0.89f);
+  EXPECT_LT(towardSun(south).y, -0.69f); // cos(kSunTilt) = 0.697
+  EXPECT_GT(glm::dot(towardSun(south), south), 0.69f);
 }
 
 TEST(Sun, TurningInPlaceDoesNotMoveTheSun) {
