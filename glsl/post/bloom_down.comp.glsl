@@ -6,8 +6,11 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
-uniform float uSrcLod;
-uniform int uKaris;
+// Mirror: passes::BloomDownParams (src/passes/pass_params.h), one upload per level.
+layout(std140, binding = PASS_BLOCK) uniform BloomDownParams {
+  float uSrcLod;
+  int uKaris;
+};
 
 float luma(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 vec3 tap(vec2 uv, vec2 texel, vec2 o) { return textureLod(uSrc, uv + o * texel, uSrcLod).rgb; }

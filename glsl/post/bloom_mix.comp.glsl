@@ -8,8 +8,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = HDR_UNIT) uniform sampler2D uHdr;
 layout(binding = BLOOM_CHAIN_UNIT) uniform sampler2D uBloom;
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
-uniform float uIntensity;
-uniform float uInvLevels;
+// Mirror: passes::BloomMixParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform BloomMixParams {
+  float uIntensity;
+  float uInvLevels;
+};
 
 void main() {
   COMPUTE_TEXEL(p, size, uOut);

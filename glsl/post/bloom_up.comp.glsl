@@ -6,9 +6,12 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uLow;  // the coarser accumulated level
 layout(binding = BLOOM_CHAIN_UNIT) uniform sampler2D uBase; // the down chain
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
-uniform float uLowLod;
-uniform float uBaseLod;
-uniform int uHasBase; // 0: output the tent only
+// Mirror: passes::BloomUpParams (src/passes/pass_params.h), one upload per level.
+layout(std140, binding = PASS_BLOCK) uniform BloomUpParams {
+  float uLowLod;
+  float uBaseLod;
+  int uHasBase; // 0: output the tent only
+};
 
 vec3 tent(sampler2D s, vec2 uv, vec2 t, float lod) {
   vec3 r = textureLod(s, uv, lod).rgb * 4.0;

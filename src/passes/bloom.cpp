@@ -51,8 +51,11 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
           if (level > 0)
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
           bind.texture(slots::kBloomSource, res.texture(level == 0 ? d.hdr : d.down), sampler_.id());
-          glUniform1f(down_.uniform("uSrcLod"), level == 0 ? 0.0f : static_cast<float>(level - 1));
-          glUniform1i(down_.uniform("uKaris"), level == 0 && s.karis ? 1 : 0);
+          BloomDownParams p;
+          p.srcLod = level == 0 ? 0.0f : static_cast<float>(level - 1);
+          p.karis = level == 0 && s.karis ? 1 : 0;
+          downParams_.update(p);
+          bind.uniformBuffer(slots::kPassBlock, downParams_.id());
           bind.image(slots::kOutImage, res.texture(d.down), GL_WRITE_ONLY, GL_RGBA16F, level);
           const glm::ivec2 ls = levelSize(half, level);
           down_.dispatchCovering(ls.x, ls.y);
@@ -76,14 +79,17 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
           up_.use();
           gl::ScopedBindings bind;
           bind.texture(slots::kBloomChain, res.texture(d.down));
-          glUniform1i(up_.uniform("uHasBase"), 1);
           for (int level = levels - 2; level >= 0; --level) {
             if (level < levels - 2)
               glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
             const bool fromDown = level == levels - 2; // the coarsest level was never accumulated
             bind.texture(slots::kBloomSource, res.texture(fromDown ? d.down : d.up), sampler_.id());
-            glUniform1f(up_.uniform("uLowLod"), static_cast<float>(level + 1));
-            glUniform1f(up_.uniform("uBaseLod"), static_cast<float>(level));
+            BloomUpParams p;
+            p.lowLod = static_cast<float>(level + 1);
+            p.baseLod = static_cast<float>(level);
+            p.hasBase = 1;
+            upParams_.update(p);
+            bind.uniformBuffer(slots::kPassBlock, upParams_.id());
             bind.image(slots::kOutImage, res.texture(d.up), GL_WRITE_ONLY, GL_RGBA16F, level);
             const glm::ivec2 ls = levelSize(half, level);
             up_.dispatchCovering(ls.x, ls.y);
@@ -108,8 +114,11 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
         gl::ScopedBindings bind;
         bind.texture(slots::kHdr, res.texture(d.hdr));
         bind.texture(slots::kBloomChain, res.texture(d.bloom), sampler_.id());
-        glUniform1f(mix_.uniform("uIntensity"), s.intensity);
-        glUniform1f(mix_.uniform("uInvLevels"), 1.0f / static_cast<float>(levels));
+        BloomMixParams p;
+        p.intensity = s.intensity;
+        p.invLevels = 1.0f / static_cast<float>(levels);
+        mixParams_.update(p);
+        bind.uniformBuffer(slots::kPassBlock, mixParams_.id());
         bind.image(slots::kOutImage, res.texture(d.out), GL_WRITE_ONLY, GL_RGBA16F);
         mix_.dispatchCovering(res.desc(d.out).width, res.desc(d.out).height);
       });

@@ -2,8 +2,10 @@
 // Duty: Advanced Warfare", 2014) after TAA: 13-tap downsample chain to ~1/32
 // res (Karis average on the first mip), 3x3 tent upsample-and-accumulate, lerp into the HDR.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -27,6 +29,9 @@ public:
 private:
   BloomSettings settings_;
   gl::Program down_, up_, mix_;
+  gl::UniformBlock<BloomDownParams> downParams_{"bloom.downParams"};
+  gl::UniformBlock<BloomUpParams> upParams_{"bloom.upParams"};
+  gl::UniformBlock<BloomMixParams> mixParams_{"bloom.mixParams"};
   gl::Sampler sampler_;
 };
 

@@ -1,6 +1,7 @@
 // std140 mirrors of the per-pass parameter blocks (binding slots::kPassBlock) of the TAA resolve,
-// the debug views and the exposure adaptation; each names its GLSL block. tests/passes/slots_test.cpp
-// checks the offsets against the driver's (LightingParams lives in src/passes/lighting_pass.h).
+// the debug views, the exposure adaptation and the bloom chain; each names its GLSL block.
+// tests/passes/slots_test.cpp checks the offsets against the driver's (LightingParams lives in
+// src/passes/lighting_pass.h).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -44,5 +45,27 @@ struct AdaptParams {
 };
 static_assert(sizeof(AdaptParams) == 32 && offsetof(AdaptParams, alpha) == 20 &&
               offsetof(AdaptParams, autoExposure) == 24 && offsetof(AdaptParams, fixedExposure) == 28);
+
+// BloomDownParams / BloomUpParams / BloomMixParams, glsl/post/bloom_{down,up,mix}.comp.glsl. The
+// down and up chains upload one per level (the level's LODs).
+struct BloomDownParams {
+  float srcLod = 0.0f;
+  std::int32_t karis = 0;
+  float pad[2]{};
+};
+static_assert(sizeof(BloomDownParams) == 16 && offsetof(BloomDownParams, karis) == 4);
+struct BloomUpParams {
+  float lowLod = 0.0f;
+  float baseLod = 0.0f;
+  std::int32_t hasBase = 1; // 0: output the tent only
+  float pad = 0.0f;
+};
+static_assert(sizeof(BloomUpParams) == 16 && offsetof(BloomUpParams, hasBase) == 8);
+struct BloomMixParams {
+  float intensity = 0.0f;
+  float invLevels = 1.0f;
+  float pad[2]{};
+};
+static_assert(sizeof(BloomMixParams) == 16 && offsetof(BloomMixParams, invLevels) == 4);
 
 } // namespace terranaut::passes

@@ -187,6 +187,26 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
                                           {"uAlpha", o(offsetof(AdaptParams, alpha))},
                                           {"uAuto", o(offsetof(AdaptParams, autoExposure))},
                                           {"uFixedExposure", o(offsetof(AdaptParams, fixedExposure))}}));
+  using passes::BloomDownParams, passes::BloomUpParams, passes::BloomMixParams;
+  const BlockLayout down = blockLayout("post/bloom_down.comp.glsl", "BloomDownParams", {"uSrcLod", "uKaris"});
+  EXPECT_EQ(down.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(down.size, o(sizeof(BloomDownParams)));
+  EXPECT_EQ(down.offsets, (std::map<std::string, GLint>{{"uSrcLod", o(offsetof(BloomDownParams, srcLod))},
+                                                        {"uKaris", o(offsetof(BloomDownParams, karis))}}));
+  const BlockLayout up =
+      blockLayout("post/bloom_up.comp.glsl", "BloomUpParams", {"uLowLod", "uBaseLod", "uHasBase"});
+  EXPECT_EQ(up.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(up.size, o(sizeof(BloomUpParams)));
+  EXPECT_EQ(up.offsets, (std::map<std::string, GLint>{{"uLowLod", o(offsetof(BloomUpParams, lowLod))},
+                                                      {"uBaseLod", o(offsetof(BloomUpParams, baseLod))},
+                                                      {"uHasBase", o(offsetof(BloomUpParams, hasBase))}}));
+  const BlockLayout mix =
+      blockLayout("post/bloom_mix.comp.glsl", "BloomMixParams", {"uIntensity", "uInvLevels"});
+  EXPECT_EQ(mix.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(mix.size, o(sizeof(BloomMixParams)));
+  EXPECT_EQ(mix.offsets,
+            (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
+                                          {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}));
   EXPECT_NO_GL_ERRORS();
 }
 
