@@ -6,26 +6,11 @@
 namespace terranaut::gl {
 
 Buffer::Buffer(const BufferDesc& desc) : size_(desc.size) {
-  glCreateBuffers(1, &id_);
-  detail::countCreate(ObjectKind::Buffer);
+  GLuint id = 0;
+  glCreateBuffers(1, &id);
+  adopt(id);
   glNamedBufferStorage(id_, static_cast<GLsizeiptr>(desc.size ? desc.size : 4), desc.data, desc.flags);
   labelObject(GL_BUFFER, id_, desc.label);
-}
-
-Buffer::~Buffer() {
-  if (id_) {
-    glDeleteBuffers(1, &id_);
-    detail::countDestroy(ObjectKind::Buffer);
-  }
-}
-
-Buffer& Buffer::operator=(Buffer&& o) noexcept {
-  if (this != &o) {
-    this->~Buffer();
-    id_ = std::exchange(o.id_, 0);
-    size_ = std::exchange(o.size_, 0);
-  }
-  return *this;
 }
 
 void Buffer::upload(const void* data, std::size_t bytes, std::size_t offset) {

@@ -1,6 +1,7 @@
 // Buffer: move-only owner of a GL buffer with immutable storage (glNamedBufferStorage).
 #pragma once
 #include "gl/gl.h"
+#include "gl/unique_name.h"
 
 #include <cstddef>
 #include <span>
@@ -17,19 +18,25 @@ struct BufferDesc {
   std::string_view label;
 };
 
-class Buffer {
+struct BufferTraits {
+  static constexpr ObjectKind kind = ObjectKind::Buffer;
+  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+};
+
+class Buffer : public UniqueName<BufferTraits> {
 public:
   Buffer() = default;
   explicit Buffer(const BufferDesc& desc);
-  ~Buffer();
-  Buffer(Buffer&& o) noexcept : id_(std::exchange(o.id_, 0)), size_(std::exchange(o.size_, 0)) {}
-  Buffer& operator=(Buffer&& o) noexcept;
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
+  Buffer(Buffer&& o) noexcept : UniqueName(std::move(o)), size_(std::exchange(o.size_, 0)) {}
+  Buffer& operator=(Buffer&& o) noexcept {
+    if (this != &o) {
+      UniqueName::operator=(std::move(o));
+      size_ = std::exchange(o.size_, 0);
+    }
+    return *this;
+  }
 
-  GLuint id() const { return id_; }
   std::size_t size() const { return size_; }
-  explicit operator bool() const { return id_ != 0; }
 
   void upload(const void* data, std::size_t bytes, std::size_t offset = 0);
   template <class T> void upload(std::span<const T> v, std::size_t offset = 0) {
@@ -45,7 +52,6 @@ public:
   void bindBase(GLenum target, GLuint index) const { glBindBufferBase(target, index, id_); }
 
 private:
-  GLuint id_ = 0;
   std::size_t size_ = 0;
 };
 

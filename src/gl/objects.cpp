@@ -5,23 +5,6 @@
 
 namespace terranaut::gl {
 
-template <class T> void UniqueName<T>::adopt(GLuint id) {
-  reset();
-  id_ = id;
-  detail::countCreate(T::kind);
-}
-template <class T> void UniqueName<T>::reset() {
-  if (id_) {
-    T::destroy(id_);
-    detail::countDestroy(T::kind);
-    id_ = 0;
-  }
-}
-template class UniqueName<SamplerTraits>;
-template class UniqueName<FramebufferTraits>;
-template class UniqueName<QueryTraits>;
-template class UniqueName<VertexArrayTraits>;
-
 Sampler::Sampler(const SamplerDesc& d, std::string_view label) {
   GLuint id = 0;
   glCreateSamplers(1, &id);

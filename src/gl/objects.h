@@ -1,7 +1,9 @@
-// Small move-only owners: Sampler, Framebuffer, Query, Fence, VertexArray (all DSA, all labelled).
+// Small move-only owners: Sampler, Framebuffer, Query, Fence, VertexArray (all DSA, all labelled;
+// UniqueName in gl/unique_name.h).
 #pragma once
 #include "gl/gl.h"
 #include "gl/object_label.h"
+#include "gl/unique_name.h"
 
 #include <cstdint>
 #include <initializer_list>
@@ -9,31 +11,6 @@
 #include <utility>
 
 namespace terranaut::gl {
-
-// Generic unique-name holder; Traits supply destroy and the counter kind (gl/object_label.h). Keeps each
-// wrapper a few lines.
-template <class Traits> class UniqueName {
-public:
-  UniqueName() = default;
-  ~UniqueName() { reset(); }
-  UniqueName(UniqueName&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
-  UniqueName& operator=(UniqueName&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = std::exchange(o.id_, 0);
-    }
-    return *this;
-  }
-  UniqueName(const UniqueName&) = delete;
-  UniqueName& operator=(const UniqueName&) = delete;
-  GLuint id() const { return id_; }
-  explicit operator bool() const { return id_ != 0; }
-
-protected:
-  void adopt(GLuint id);
-  void reset();
-  GLuint id_ = 0;
-};
 
 struct SamplerTraits {
   static constexpr ObjectKind kind = ObjectKind::Sampler;

@@ -20,6 +20,15 @@ struct PendingLink {
   bool done = false;
   std::string error; // set when the check failed (thrown again on every later use)
   std::array<GLint, 3> local{1, 1, 1};
+  PendingLink() = default;
+  PendingLink(const PendingLink&) = delete;
+  PendingLink& operator=(const PendingLink&) = delete;
+  ~PendingLink() {
+    for (GLuint s : shaders) {
+      glDeleteShader(s);
+      detail::countDestroy(ObjectKind::Shader);
+    }
+  }
 };
 
 namespace {
@@ -118,8 +127,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
   if (cache && cache->enabled())
     link->key = ProgramCache::key(keyed);
 
-  id_ = glCreateProgram();
-  detail::countCreate(ObjectKind::Program);
+  adopt(glCreateProgram());
   labelObject(GL_PROGRAM, id_, label);
   if (!link->key.empty()) {
     if (cache->load(link->key, id_)) {
@@ -128,8 +136,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
       return;
     }
     // A refused binary leaves the program unlinked; a fresh name links from source cleanly.
-    glDeleteProgram(id_);
-    id_ = glCreateProgram();
+    adopt(glCreateProgram());
     labelObject(GL_PROGRAM, id_, label);
     glProgramParameteri(id_, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
   }
@@ -154,8 +161,7 @@ Program::Program(const ShaderLoader& loader, const std::vector<ShaderStage>& sta
   try {
     finishLink(*link);
   } catch (...) {
-    glDeleteProgram(std::exchange(id_, 0));
-    detail::countDestroy(ObjectKind::Program);
+    reset();
     throw;
   }
   local_ = link->local;
@@ -171,33 +177,24 @@ void Program::resolve() const {
   pending_.reset();
 }
 
-Program::~Program() {
-  if (id_) {
-    // A program deleted while current stays current until unbound, and its name is then gone:
-    // anyone who saved GL_CURRENT_PROGRAM meanwhile (ImGui's state backup in the HUD) re-binds a dead
-    // name (GL_INVALID_VALUE). Unbinding first means no deleted program is ever current.
-    GLint current = 0;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &current);
-    if (static_cast<GLuint>(current) == id_)
-      glUseProgram(0);
-    glDeleteProgram(id_);
-    detail::countDestroy(ObjectKind::Program);
-  }
-  if (pending_)
-    for (GLuint s : pending_->shaders) {
-      glDeleteShader(s);
-      detail::countDestroy(ObjectKind::Shader);
-    }
+void ProgramTraits::destroy(GLuint id) {
+  // A program deleted while current stays current until unbound, and its name is then gone: anyone
+  // who saved GL_CURRENT_PROGRAM meanwhile (ImGui's state backup in the HUD) re-binds a dead name
+  // (GL_INVALID_VALUE). Unbinding first means no deleted program is ever current.
+  GLint current = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+  if (static_cast<GLuint>(current) == id)
+    glUseProgram(0);
+  glDeleteProgram(id);
 }
 
+// The old program (and its pending shaders) is released before this takes the other's.
 Program& Program::operator=(Program&& o) noexcept {
   if (this != &o) {
-    Program old(std::move(*this)); // releases what this held at scope end (members stay alive)
-    locations_.clear();
-    id_ = std::exchange(o.id_, 0);
-    local_ = o.local_;
+    UniqueName::operator=(std::move(o));
+    local_ = std::exchange(o.local_, {1, 1, 1});
     pending_ = std::move(o.pending_);
-    locations_ = std::move(o.locations_);
+    locations_ = std::exchange(o.locations_, {});
   }
   return *this;
 }

@@ -6,6 +6,7 @@
 #pragma once
 #include "gl/gl.h"
 #include "gl/shader_loader.h"
+#include "gl/unique_name.h"
 
 #include <array>
 #include <memory>
@@ -21,9 +22,15 @@ struct ShaderStage {
   std::string path; // relative to the shader root, e.g. "planet/march.comp.glsl"
 };
 
-struct PendingLink; // a compile + link whose status was not checked yet (program.cpp)
+struct PendingLink; // a compile + link whose status was not checked yet (program.cpp); its destructor
+                    // deletes the shader objects it still holds
 
-class Program {
+struct ProgramTraits {
+  static constexpr ObjectKind kind = ObjectKind::Program;
+  static void destroy(GLuint id); // unbinds it first when current (program.cpp says why)
+};
+
+class Program : public UniqueName<ProgramTraits> {
 public:
   Program() = default;
   Program(const ShaderLoader& loader, const std::vector<ShaderStage>& stages,
@@ -36,13 +43,10 @@ public:
                           const std::vector<std::string>& defines = {}) {
     return Program(loader, {{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}, defines, vs + "+" + fs);
   }
-  ~Program();
   Program(Program&& o) noexcept
-      : id_(std::exchange(o.id_, 0)), local_(o.local_), pending_(std::move(o.pending_)),
-        locations_(std::move(o.locations_)) {}
+      : UniqueName(std::move(o)), local_(std::exchange(o.local_, {1, 1, 1})), pending_(std::move(o.pending_)),
+        locations_(std::exchange(o.locations_, {})) {}
   Program& operator=(Program&& o) noexcept;
-  Program(const Program&) = delete;
-  Program& operator=(const Program&) = delete;
 
   // Every accessor first finishes a pending link (throws ShaderError if it failed).
   GLuint id() const {
@@ -50,7 +54,6 @@ public:
       resolve();
     return id_;
   }
-  explicit operator bool() const { return id_ != 0; }
   void use() const { glUseProgram(id()); }
   // A uniform's location, queried from the driver once per program and name (the first call), then
   // served from a small table: per-frame call sites pay a string compare, not a GL round trip.
@@ -60,7 +63,6 @@ public:
 
 private:
   void resolve() const;
-  GLuint id_ = 0;
   mutable std::array<GLint, 3> local_{1, 1, 1}; // compute work-group size; 1s for graphics programs
   mutable std::shared_ptr<PendingLink> pending_;
   mutable std::vector<std::pair<std::string, GLint>> locations_; // uniform() cache, -1 included

@@ -13,8 +13,9 @@ int fullMipCount(int w, int h) {
 }
 
 Texture::Texture(const TextureDesc& desc, std::string_view label) : desc_(desc) {
-  glCreateTextures(desc.target, 1, &id_);
-  detail::countCreate(ObjectKind::Texture);
+  GLuint id = 0;
+  glCreateTextures(desc.target, 1, &id);
+  adopt(id);
   switch (desc.target) {
   case GL_TEXTURE_2D:
   case GL_TEXTURE_CUBE_MAP:
@@ -31,22 +32,6 @@ Texture::Texture(const TextureDesc& desc, std::string_view label) : desc_(desc) 
   setWrap(GL_CLAMP_TO_EDGE);
   setFilter(desc.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
   labelObject(GL_TEXTURE, id_, label);
-}
-
-Texture::~Texture() {
-  if (id_) {
-    glDeleteTextures(1, &id_);
-    detail::countDestroy(ObjectKind::Texture);
-  }
-}
-
-Texture& Texture::operator=(Texture&& o) noexcept {
-  if (this != &o) {
-    this->~Texture();
-    id_ = std::exchange(o.id_, 0);
-    desc_ = o.desc_;
-  }
-  return *this;
 }
 
 void Texture::upload(int level, GLenum format, GLenum type, const void* pixels, int zOffset, int depth) {

@@ -2,6 +2,7 @@
 // The render graph's transient pool is keyed by TextureDesc, so it is comparable and hashable.
 #pragma once
 #include "gl/gl.h"
+#include "gl/unique_name.h"
 
 #include <cstddef>
 #include <functional>
@@ -36,19 +37,26 @@ struct TextureDescHash {
 // Number of mips of a full chain for a w x h image.
 int fullMipCount(int w, int h);
 
-class Texture {
+struct TextureTraits {
+  static constexpr ObjectKind kind = ObjectKind::Texture;
+  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+
+class Texture : public UniqueName<TextureTraits> {
 public:
   Texture() = default;
   Texture(const TextureDesc& desc, std::string_view label);
-  ~Texture();
-  Texture(Texture&& o) noexcept : id_(std::exchange(o.id_, 0)), desc_(o.desc_) {}
-  Texture& operator=(Texture&& o) noexcept;
-  Texture(const Texture&) = delete;
-  Texture& operator=(const Texture&) = delete;
+  // The desc travels with the name; a moved-from texture keeps no name and a default desc.
+  Texture(Texture&& o) noexcept : UniqueName(std::move(o)), desc_(std::exchange(o.desc_, {})) {}
+  Texture& operator=(Texture&& o) noexcept {
+    if (this != &o) {
+      UniqueName::operator=(std::move(o));
+      desc_ = std::exchange(o.desc_, {});
+    }
+    return *this;
+  }
 
-  GLuint id() const { return id_; }
   const TextureDesc& desc() const { return desc_; }
-  explicit operator bool() const { return id_ != 0; }
 
   // Uploads a whole level (or a layer / cube face via zOffset) from client memory.
   void upload(int level, GLenum format, GLenum type, const void* pixels, int zOffset = 0, int depth = 1);
@@ -57,7 +65,6 @@ public:
   void generateMipmaps() { glGenerateTextureMipmap(id_); }
 
 private:
-  GLuint id_ = 0;
   TextureDesc desc_{};
 };
 

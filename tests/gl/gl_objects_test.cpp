@@ -78,6 +78,71 @@ TEST(GlObjects, CountersArePerKind) {
   EXPECT_NO_GL_ERRORS();
 }
 
+// One RAII idiom (gl/unique_name.h): a moved-from owner holds nothing, a move-assign deletes the name
+// it replaces, and a self-move keeps the name. Checked on every owner kind through the live counters.
+template <class T, class Make> void checkMoveSemantics(gl::ObjectKind kind, Make make) {
+  const int before = gl::liveObjectCount(kind);
+  {
+    T a = make();
+    T b = make();
+    const GLuint aId = a.id();
+    const GLuint bId = b.id();
+    ASSERT_NE(aId, 0u);
+    EXPECT_EQ(gl::liveObjectCount(kind), before + 2);
+    T c(std::move(a));
+    EXPECT_EQ(a.id(), 0u); // moved-from owns nothing
+    EXPECT_FALSE(static_cast<bool>(a));
+    EXPECT_EQ(c.id(), aId);
+    EXPECT_EQ(gl::liveObjectCount(kind), before + 2); // a move transfers, it does not count
+    c = std::move(b);                                 // deletes aId
+    EXPECT_EQ(gl::liveObjectCount(kind), before + 1);
+    EXPECT_EQ(c.id(), bId);
+    EXPECT_EQ(b.id(), 0u);
+    T& self = c;
+    c = std::move(self); // self-move: keeps the name
+    EXPECT_EQ(c.id(), bId);
+    EXPECT_EQ(gl::liveObjectCount(kind), before + 1);
+    a = std::move(c); // into a moved-from owner: nothing to delete
+    EXPECT_EQ(a.id(), bId);
+    EXPECT_EQ(gl::liveObjectCount(kind), before + 1);
+  }
+  EXPECT_EQ(gl::liveObjectCount(kind), before);
+}
+
+TEST(GlObjects, MoveAssignReleasesTheOldName) {
+  REQUIRE_GL();
+  using K = gl::ObjectKind;
+  checkMoveSemantics<gl::Buffer>(K::Buffer, [] { return gl::Buffer({.size = 16, .label = "m.buf"}); });
+  checkMoveSemantics<gl::Texture>(K::Texture, [] {
+    return gl::Texture({GL_TEXTURE_2D, GL_RGBA8, 4, 4}, "m.tex");
+  });
+  checkMoveSemantics<gl::Sampler>(K::Sampler, [] { return gl::Sampler({}, "m.sampler"); });
+  checkMoveSemantics<gl::Framebuffer>(K::Framebuffer, [] { return gl::Framebuffer("m.fbo"); });
+  checkMoveSemantics<gl::Query>(K::Query, [] { return gl::Query(GL_TIME_ELAPSED, "m.query"); });
+  checkMoveSemantics<gl::VertexArray>(K::VertexArray, [] { return gl::VertexArray("m.vao"); });
+  const gl::ShaderLoader loader(terranaut::testing::sourceDir() / "tests/data/shaders");
+  checkMoveSemantics<gl::Program>(K::Program,
+                                  [&loader] { return gl::Program::compute(loader, "main.comp.glsl"); });
+  EXPECT_NO_GL_ERRORS();
+}
+
+// The desc and size travel with the name; the moved-from owner is left empty.
+TEST(GlObjects, MoveCarriesDescAndSize) {
+  REQUIRE_GL();
+  gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, 8, 4}, "d.tex");
+  gl::Texture u;
+  u = std::move(t);
+  EXPECT_EQ(u.desc().width, 8);
+  EXPECT_EQ(u.desc().format, static_cast<GLenum>(GL_RGBA16F));
+  EXPECT_EQ(t.desc(), gl::TextureDesc{});
+  gl::Buffer b({.size = 32, .label = "d.buf"});
+  gl::Buffer c;
+  c = std::move(b);
+  EXPECT_EQ(c.size(), 32u);
+  EXPECT_EQ(b.size(), 0u);
+  EXPECT_NO_GL_ERRORS();
+}
+
 TEST(GlObjects, BufferRoundTrip) {
   REQUIRE_GL();
   std::vector<int> data{1, 2, 3, 4};
