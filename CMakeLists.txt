@@ -12,6 +12,13 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(TERRANAUT_WERROR "Treat warnings as errors (CI)" OFF)
 option(TERRANAUT_TESTS "Build tests and benchmarks" ON)
+# Everything (game, tools, tests) under AddressSanitizer + UndefinedBehaviorSanitizer, in a build dir of
+# its own: tools/sanitized-e2e.sh configures build-asan/ with it and runs the game's scripted sessions.
+option(TERRANAUT_SANITIZE "Build with -fsanitize=address,undefined (see tools/sanitized-e2e.sh)" OFF)
+if(TERRANAUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # ccache when the machine has it (developer machines); a bare machine builds without it.
 find_program(TERRANAUT_CCACHE ccache)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything with warnings as errors and runs every test (ctest: unit, GL on egl + osmesa,
-# screenshot goldens, end-to-end scripts, the sanitized glTF corpus, the glTF validator, the fuzzers).
+# screenshot goldens, end-to-end scripts, the sanitized glTF corpus, the glTF validator, the fuzzers, the
+# sanitized game sessions).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/setup-deps.sh"
@@ -18,3 +19,5 @@ ctest -j"$(nproc)" --output-on-failure --timeout 900
 TERRANAUT_TEST_BACKEND=osmesa ctest -j"$(nproc)" --output-on-failure --timeout 900 -L "^(gl|passes)$"
 # The libFuzzer harnesses (tests/fuzz/, clang-14 ASan+UBSan build in build-fuzz/), about 60 s in all.
 "$root/tools/fuzz.sh"
+# The game's scripted sessions and the soak under ASan + UBSan + LSan (build-asan/), a few minutes.
+"$root/tools/sanitized-e2e.sh"

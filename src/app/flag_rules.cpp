@@ -16,6 +16,19 @@ std::string checkFlagCombinations(const Options& o) {
     return "--bench runs the game's benchmark scene; it cannot be combined with --view-model";
   if (o.bench && o.scene == SceneKind::Pattern)
     return "--bench runs the game's benchmark scene; it cannot be combined with --scene pattern";
+  // --timedemo replays a recording of the game scene: the viewer and the pattern scene have no game to
+  // replay (it used to run them and time nothing), --bench is a timed game run of its own, and the
+  // timedemo file already is the script.
+  if (!o.timedemo.empty()) {
+    if (viewModel)
+      return "--timedemo replays a game session; it cannot be combined with --view-model";
+    if (o.scene == SceneKind::Pattern)
+      return "--timedemo replays a game session; it cannot be combined with --scene pattern";
+    if (o.bench)
+      return "--timedemo and --bench are two different timed runs; give one of them";
+    if (!o.script.empty())
+      return "--timedemo FILE replays FILE; do not give --script too";
+  }
   return {};
 }
 

@@ -71,10 +71,6 @@ bool SessionTools::checkOutputs(const Options& opt, std::string& why) {
     why = "--screenshot-every: " + why;
     return false;
   }
-  if (!opt.timedemo.empty() && !opt.script.empty()) {
-    why = "--timedemo FILE replays FILE; do not give --script too";
-    return false;
-  }
   return true;
 }
 

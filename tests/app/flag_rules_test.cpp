@@ -56,6 +56,18 @@ TEST(FlagRules, BenchOnlyWithTheGameScene) {
   EXPECT_EQ(rule({}), "");
 }
 
+TEST(FlagRules, TimedemoOnlyReplaysTheGame) {
+  EXPECT_EQ(rule({"--timedemo", "rec.txt", "--view-model", "m.glb"}),
+            "--timedemo replays a game session; it cannot be combined with --view-model");
+  EXPECT_EQ(rule({"--timedemo", "rec.txt", "--scene", "pattern"}),
+            "--timedemo replays a game session; it cannot be combined with --scene pattern");
+  EXPECT_EQ(rule({"--timedemo", "rec.txt", "--bench"}),
+            "--timedemo and --bench are two different timed runs; give one of them");
+  EXPECT_EQ(rule({"--timedemo", "rec.txt", "--script", "s.txt"}),
+            "--timedemo FILE replays FILE; do not give --script too");
+  EXPECT_EQ(rule({"--timedemo", "rec.txt", "--size", "64x36"}), "");
+}
+
 TEST(FlagRules, ResolveClipNamesTheClipsTheModelHas) {
   const astronaut::Model m = modelWithClips({"Survey", "Walk", "Run"});
   EXPECT_EQ(app::resolveClip(m, "", "fox.gltf"), 0);

@@ -4,6 +4,7 @@
 // grows at most 5 MB, the live GL objects of every kind (gl/object_label.h) are the same at the
 // start of every cycle after the warm-up and back at their baseline once the scene is destroyed,
 // and no GL debug error. CI runs 1,500 frames; TERRANAUT_SOAK_FRAMES=10000 runs the long one.
+// tools/sanitized-e2e.sh runs it again under ASan + LSan.
 #include "app/fixed_timestep.h"
 #include "app/game_scene.h"
 #include "common/gl_test_context.h"
@@ -30,6 +31,13 @@ constexpr glm::ivec2 kSize{64, 36};
 constexpr std::uint64_t kCycle = 300;      // frames per replay of the script (its last event is 291)
 constexpr std::uint64_t kWarmupCycles = 2; // first marches, IBL bakes, pools, allocator arenas
 constexpr long kMaxGrowthKb = 5 * 1024;
+// Under AddressSanitizer (tools/sanitized-e2e.sh) freed memory sits in ASan's quarantine, so RSS grows
+// by design; LeakSanitizer checks leaks there instead, at exit, and the GL object counts still apply.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kRssBounded = false;
+#else
+constexpr bool kRssBounded = true;
+#endif
 
 long residentKb() {
   std::ifstream statm("/proc/self/statm");
@@ -136,7 +144,8 @@ TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
     EXPECT_GE(regenerations, frames / kCycle); // the session really regenerated once per cycle
   }
   EXPECT_GT(inSceneTotal, 50); // the counters see the scene's objects
-  EXPECT_LE(peakKb - warmKb, kMaxGrowthKb);
+  if (kRssBounded)
+    EXPECT_LE(peakKb - warmKb, kMaxGrowthKb);
   EXPECT_EQ(countsText(after), countsText(baseline));
   EXPECT_NO_GL_ERRORS();
 }

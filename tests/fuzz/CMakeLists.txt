@@ -22,6 +22,7 @@ set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/platform/input_script.cpp
   ${CMAKE_SOURCE_DIR}/src/platform/key_names.cpp
   ${CMAKE_SOURCE_DIR}/src/app/options.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/flag_rules.cpp
   ${CMAKE_SOURCE_DIR}/src/game/save_file.cpp
   ${CMAKE_SOURCE_DIR}/src/planet/word_codec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/tinygltf_impl.cpp)

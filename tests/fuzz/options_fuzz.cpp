@@ -1,14 +1,29 @@
 // libFuzzer harness for the command-line parser: the input is split on NUL bytes into arguments
-// (at most 64) and parsed; an error must be one printable line naming a flag or argument.
+// (at most 64) and parsed, then the flag-combination rules (app/flag_rules.h) run on what parsed, as
+// runApp does; an error from either must be one printable line naming a flag or argument.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "app/flag_rules.h"
 #include "app/options.h"
 
 using namespace terranaut::app;
+
+namespace {
+// One printable line of bounded length (empty only where "no error" is a valid answer).
+void checkMessage(const std::string& msg, bool emptyOk) {
+  bool bad = (msg.empty() && !emptyOk) || msg.size() > 512;
+  for (unsigned char c : msg)
+    bad |= c < 0x20 || c == 0x7f;
+  if (bad) {
+    std::fprintf(stderr, "bad error message (%zu bytes)\n", msg.size());
+    std::abort();
+  }
+}
+} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> args(1);
@@ -23,15 +38,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const OptionsResult r = parseOptions(args);
   if (!r.ok()) {
-    bool bad = r.error.empty() || r.error.size() > 512;
-    for (unsigned char c : r.error)
-      bad |= c < 0x20 || c == 0x7f;
-    if (bad) {
-      std::fprintf(stderr, "bad error message (%zu bytes)\n", r.error.size());
-      std::abort();
-    }
-  } else if (r.options.size && (r.options.size->width < 1 || r.options.size->height < 1)) {
-    std::abort();
+    checkMessage(r.error, false);
+    return 0;
   }
+  if (r.options.size && (r.options.size->width < 1 || r.options.size->height < 1))
+    std::abort();
+  checkMessage(checkFlagCombinations(r.options), true);
   return 0;
 }
