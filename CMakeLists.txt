@@ -16,7 +16,10 @@ option(TERRANAUT_TESTS "Build tests and benchmarks" ON)
 # its own: tools/sanitized-e2e.sh configures build-asan/ with it and runs the game's scripted sessions.
 option(TERRANAUT_SANITIZE "Build with -fsanitize=address,undefined (see tools/sanitized-e2e.sh)" OFF)
 if(TERRANAUT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -Wno-maybe-uninitialized: GCC 12 reports false positives inside libstdc++ (std::regex's
+  # std::function) once ASan instruments it; the normal build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 

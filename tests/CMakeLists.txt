@@ -26,6 +26,14 @@ foreach(module io platform gl render_graph passes planet astronaut game app tool
   endif()
 endforeach()
 
+# The soak alone, for tools/sanitized-e2e.sh's ASan + LSan build (building all of test_app under ASan
+# would double that build's time for tests the normal build already runs).
+if(TERRANAUT_SANITIZE)
+  add_executable(soak_sanitized ${CMAKE_CURRENT_SOURCE_DIR}/app/soak_test.cpp)
+  target_compile_options(soak_sanitized PRIVATE ${TERRANAUT_WARNINGS})
+  target_link_libraries(soak_sanitized PRIVATE terranaut_testing GTest::gtest_main)
+endif()
+
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(BENCH_SOURCES)
   add_executable(terranaut_benchmarks ${BENCH_SOURCES})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The game's scripted end-to-end sessions under AddressSanitizer + UndefinedBehaviorSanitizer +
-# LeakSanitizer (issue 17): builds the game and the app tests in build-asan/ (-DTERRANAUT_SANITIZE=ON,
+# LeakSanitizer (issue 17): builds the game and the soak test in build-asan/ (-DTERRANAUT_SANITIZE=ON,
 # -O1), then runs each session below at a tiny size and fails on any sanitizer report, a leak, or an
 # exit code other than the one expected. Last, the soak test (tests/app/soak_test.cpp) under LSan.
 #   tools/sanitized-e2e.sh                 what CI runs (tools/test.sh), a few minutes
@@ -13,7 +13,7 @@ build=${ASAN_BUILD:-$root/build-asan}
 size=96x54
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTERRANAUT_SANITIZE=ON -DTERRANAUT_WERROR=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target terranaut test_app
+cmake --build "$build" -j"$(nproc)" --target terranaut soak_sanitized
 
 bin=$build/terranaut
 out=$build/sanitized-e2e
@@ -22,6 +22,13 @@ export ASAN_OPTIONS="detect_leaks=1:exitcode=86:strict_string_checks=1:detect_st
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0"
 export XDG_DATA_HOME=$out/xdg XDG_CACHE_HOME=$out/cache
+# Mesa unloads its DRI driver (swrast_dri.so) in eglTerminate, before LeakSanitizer looks at exit: the few
+# blocks the driver still holds from its globals then look leaked, allocated from an "<unknown module>"
+# that no suppression can name. Preloading the driver keeps it mapped, so its globals stay roots
+# (libasan has to come first in the preload list). Only the sessions get it, not the build.
+preload=()
+dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+[[ -f $dri ]] && preload=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$dri")
 failures=0 n=0
 
 # run NAME EXPECTED_RC ARGS...: one session; its stderr is kept in $out/NAME.err.
@@ -30,7 +37,7 @@ run() {
   shift 2
   n=$((n + 1))
   local start=$SECONDS rc=0
-  (cd "$root" && "$bin" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
+  (cd "$root" && "${preload[@]}" "$bin" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
   local report=""
   if grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" "$out/$name.err"; then
     report=" (sanitizer report)"
@@ -74,13 +81,13 @@ run bad_flags 2 --size 0x0
 # The soak under LSan: live GL objects back to baseline, no GL error, no leak at exit.
 n=$((n + 1))
 start=$SECONDS
-if TERRANAUT_SOAK_FRAMES=${SOAK_FRAMES:-900} TERRANAUT_BIN=$bin "$build/tests/test_app" --gtest_filter='Soak.*' \
+if TERRANAUT_SOAK_FRAMES=${SOAK_FRAMES:-900} TERRANAUT_BIN=$bin "${preload[@]}" "$build/tests/soak_sanitized" --gtest_filter='Soak.*' \
   >"$out/soak.out" 2>"$out/soak.err"; then
   echo "sanitized-e2e: ok   soak, ${SOAK_FRAMES:-900} frames ($((SECONDS - start)) s)"
 else
   failures=$((failures + 1))
   echo "sanitized-e2e: FAIL soak ($out/soak.out, $out/soak.err):" >&2
-  tail -40 "$out/soak.out" "$out/soak.err" >&2
+  tail -n 40 "$out/soak.out" "$out/soak.err" >&2
 fi
 
 if ((failures)); then

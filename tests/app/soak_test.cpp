@@ -144,8 +144,9 @@ TEST(Soak, ScriptedSessionHoldsMemoryAndGlObjects) {
     EXPECT_GE(regenerations, frames / kCycle); // the session really regenerated once per cycle
   }
   EXPECT_GT(inSceneTotal, 50); // the counters see the scene's objects
-  if (kRssBounded)
+  if (kRssBounded) {
     EXPECT_LE(peakKb - warmKb, kMaxGrowthKb);
+  }
   EXPECT_EQ(countsText(after), countsText(baseline));
   EXPECT_NO_GL_ERRORS();
 }
