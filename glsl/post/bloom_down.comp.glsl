@@ -2,11 +2,15 @@
 // Bloom downsample (Jimenez, CoD:AW 2014): 13 bilinear taps as five overlapping 2x2 boxes (weights
 // 0.5 centre, 0.125 corners). The first mip weights each box by 1/(1+luma) (partial Karis average)
 // so single-pixel fireflies cannot flicker into the whole chain.
+#include "lib/slots.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
-uniform float uSrcLod;
-uniform int uKaris;
+layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
+// Mirror: passes::BloomDownParams (src/passes/pass_params.h), one upload per level.
+layout(std140, binding = PASS_BLOCK) uniform BloomDownParams {
+  float uSrcLod;
+  int uKaris;
+};
 
 float luma(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 vec3 tap(vec2 uv, vec2 texel, vec2 o) { return textureLod(uSrc, uv + o * texel, uSrcLod).rgb; }
