@@ -18,6 +18,7 @@ uniform float uShapeHalf;
 uniform int uPlaneOn;      // 1: draw the flatten plane
 uniform vec4 uPlane;       // xyz unit normal (into air), w = dot(normal, point on the plane)
 uniform vec3 uPlaneColor;
+uniform ivec2 uOrigin;     // the dispatch covers the shape's screen rectangle from here (gizmo_pass.cpp)
 
 const float kFar = 3.4e38;
 
@@ -87,7 +88,7 @@ float hitShape(vec3 ro, vec3 rd, out vec3 n, out float edge) {
 }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 p = uOrigin + ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = imageSize(uHdr);
   if (any(greaterThanEqual(p, size))) return;
   vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;

@@ -38,7 +38,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
 
   if (in.brush.visible)
-    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush);
+    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush, view_.viewProj);
   if (atmosphere_)
     hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
   if (clouds_ && in.clouds)

@@ -3,6 +3,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace terranaut::passes {
@@ -22,6 +23,33 @@ glm::mat3 shapeFrame(glm::vec3 up, glm::vec3 forward) {
 
 } // namespace
 
+PixelRect brushGizmoRect(const BrushInputs& brush, const glm::mat4& viewProj, glm::ivec2 size) {
+  const PixelRect all{glm::ivec2(0), size};
+  // The stamp's cube (corners at sqrt 3 x half) and cylinder (rim at sqrt 2 x half) may reach past the
+  // sphere; the flatten disc lies inside it.
+  const float r = std::max(brush.radius, 1.7321f * brush.shapeHalf);
+  if (!(r > 0.0f) || !std::isfinite(r))
+    return all;
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner =
+        brush.center + r * glm::vec3(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+    const glm::vec4 clip = viewProj * glm::vec4(corner, 1.0f);
+    if (!(clip.w > 1e-4f))
+      return all; // straddles the camera plane: the projection of the box is unbounded
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const glm::vec2 s(size);
+  const glm::vec2 pLo = glm::floor((lo * 0.5f + 0.5f) * s) - 1.0f,
+                  pHi = glm::ceil((hi * 0.5f + 0.5f) * s) + 1.0f;
+  PixelRect rect;
+  rect.min = glm::ivec2(glm::clamp(pLo, glm::vec2(0.0f), s));
+  rect.max = glm::max(glm::ivec2(glm::clamp(pHi, glm::vec2(0.0f), s)), rect.min);
+  return rect;
+}
+
 glm::vec3 brushGizmoColor(const BrushInputs& brush) {
   switch (brush.look) {
   case BrushLook::Sculpt:
@@ -40,7 +68,7 @@ BrushGizmoPass::BrushGizmoPass(const gl::ShaderLoader& loader)
     : program_(gl::Program::compute(loader, "gizmo/brush.comp.glsl")) {}
 
 rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
-                                      const BrushInputs& brush) {
+                                      const BrushInputs& brush, const glm::mat4& viewProj) {
   struct Data {
     rg::TextureHandle depth, hdr;
   };
@@ -50,7 +78,7 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
         data.depth = b.read(depth, rg::Usage::Sampled);
         data.hdr = b.write(hdr, rg::Usage::StorageWrite); // load + store per pixel
       },
-      [this, brush](const Data& data, rg::PassResources& res) {
+      [this, brush, viewProj](const Data& data, rg::PassResources& res) {
         program_.use();
         const glm::vec3 color = brushGizmoColor(brush);
         const bool shaped =
@@ -73,7 +101,12 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
         glBindTextureUnit(0, res.texture(data.depth));
         glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
         const auto& desc = res.desc(data.hdr);
-        program_.dispatchCovering(desc.width, desc.height);
+        const PixelRect rect = brushGizmoRect(brush, viewProj, {desc.width, desc.height});
+        const glm::ivec2 extent = rect.max - rect.min;
+        if (extent.x <= 0 || extent.y <= 0)
+          return; // off-screen
+        glUniform2i(program_.uniform("uOrigin"), rect.min.x, rect.min.y);
+        program_.dispatchCovering(extent.x, extent.y);
       });
   return d.hdr;
 }

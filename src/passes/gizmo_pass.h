@@ -15,12 +15,22 @@ namespace terranaut::passes {
 glm::vec3 brushGizmoColor(const BrushInputs& brush);
 inline constexpr glm::vec3 kFlattenPlaneColor{0.95f, 0.95f, 1.0f};
 
+// Pixels [min, max) of a size.x x size.y target that the brush's shape can cover under viewProj (the
+// frame's jittered world -> clip): its bounding sphere's box projected, one pixel of margin; the whole
+// target when a corner is behind the camera; empty (min == max) when it is off-screen. The pass
+// dispatches over this rectangle only: on llvmpipe the full-screen dispatch cost 3.7 ms at 448x252.
+struct PixelRect {
+  glm::ivec2 min{0}, max{0};
+};
+PixelRect brushGizmoRect(const BrushInputs& brush, const glm::mat4& viewProj, glm::ivec2 size);
+
 class BrushGizmoPass {
 public:
   explicit BrushGizmoPass(const gl::ShaderLoader& loader);
-  // Blends the gizmo into hdr (read-modify-write), depth-tested against depth.
+  // Blends the gizmo into hdr (read-modify-write), depth-tested against depth, over
+  // brushGizmoRect(brush, viewProj, hdr size).
   rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
-                        const BrushInputs& brush);
+                        const BrushInputs& brush, const glm::mat4& viewProj);
 
 private:
   gl::Program program_; // compute: analytic ray hit per pixel (see glsl/gizmo/brush.comp.glsl)
