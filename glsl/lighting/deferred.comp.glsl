@@ -18,6 +18,12 @@ layout(binding = 6) uniform samplerCube uIrradiance;
 layout(binding = 7) uniform samplerCube uPrefiltered;
 layout(binding = 8) uniform sampler2D uBrdfLut;
 layout(binding = 0, rgba16f) uniform writeonly image2D uHdr;
+#ifdef AERIAL_LUT
+// The low preset's aerial perspective (src/passes/aerial_lut.h): screen x, y and sqrt(distance / max).
+layout(binding = 10) uniform sampler3D uAerialInScatter;
+layout(binding = 11) uniform sampler3D uAerialTransmittance;
+uniform float uAerialMaxDist;
+#endif
 
 uniform int uWriteSky;          // 1: no sky pass ran, fill depth==0 pixels with uSkyColor
 uniform vec3 uSkyColor;
@@ -73,5 +79,13 @@ void main() {
   vec3 pre = textureLod(uPrefiltered, r, rough * uPrefilteredMaxMip).rgb;
   vec3 ambient = ((1.0 - fr) * diffColor * irr + pre * (f0 * env.x + env.y)) * ao * uIblIntensity;
 
-  imageStore(uHdr, p, vec4((direct + ambient) * horizonFade, 1.0));
+  vec3 color = (direct + ambient) * horizonFade;
+#ifdef AERIAL_LUT
+  // Slice k of N holds the haze to maxDist * (k / (N-1))^2; texel centres sit at (k + 0.5) / N.
+  float slices = float(textureSize(uAerialTransmittance, 0).z);
+  float k = sqrt(clamp(distance(uCameraPos.xyz, pos) / uAerialMaxDist, 0.0, 1.0)) * (slices - 1.0);
+  vec3 tc = vec3(uv, (k + 0.5) / slices);
+  color = color * textureLod(uAerialTransmittance, tc, 0.0).rgb + textureLod(uAerialInScatter, tc, 0.0).rgb;
+#endif
+  imageStore(uHdr, p, vec4(color, 1.0));
 }

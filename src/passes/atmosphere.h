@@ -24,6 +24,9 @@ struct AtmosphereQuality {
   int multiScatSteps = 20;
   int skyViewSteps = 24;
   int aerialSteps = 12;
+  // true: the aerial perspective is a 32^3 froxel LUT applied in the lighting (AerialLut) instead of
+  // the per-pixel AerialPerspective march (aerialSteps then unused).
+  bool aerialLut = false;
 };
 
 class Atmosphere {

@@ -32,14 +32,17 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
       g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
   if (atmosphere_)
     hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth);
-  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow,
-                      {!atmosphere_, options_.skyColor});
+  DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}};
+  if (aerialLut_) // the low preset hazes in the lighting; the gizmo is then drawn unhazed
+    lit.aerial = aerialLut_->add(g, *atmosphere_, in.camera.position,
+                                 options_.planetRadius + options_.atmosphereHeight);
+  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, lit);
   f.hdrLit = hdr;
   f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
 
   if (in.brush.visible)
     hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush, view_.viewProj);
-  if (atmosphere_)
+  if (atmosphere_ && !aerialLut_)
     hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
   if (clouds_ && in.clouds)
     hdr = addClouds(g, hdr, f.gbuffer, in);

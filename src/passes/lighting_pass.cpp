@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -55,10 +56,20 @@ gl::Texture makeNoCloudShadow() {
 }
 } // namespace
 
-DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide)
-    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
-                                    {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
-      fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
+namespace {
+constexpr GLuint kAerialInScatterUnit = 10, kAerialTransmittanceUnit = 11; // deferred.comp.glsl
+std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut) {
+  std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide)};
+  if (aerialLut)
+    d.emplace_back("AERIAL_LUT");
+  return d;
+}
+} // namespace
+
+DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut)
+    : program_(
+          gl::Program::compute(loader, "lighting/deferred.comp.glsl", lightingDefines(pcfSide, aerialLut))),
+      aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
       fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),
       noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams,
@@ -111,9 +122,11 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
                                             Params params) {
   struct Data {
     GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow;
+    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow, aerialIn, aerialT;
     rg::BufferHandle cloudParams;
   };
+  if (aerialLut_ && !(params.aerial.inScatter.valid() && params.aerial.transmittance.valid()))
+    throw std::invalid_argument("DeferredLightingPass: built with aerialLut but given no aerial LUT");
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
@@ -128,6 +141,10 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         data.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
         data.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
         data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
+        if (aerialLut_) {
+          data.aerialIn = b.read(params.aerial.inScatter, rg::Usage::Sampled);
+          data.aerialT = b.read(params.aerial.transmittance, rg::Usage::Sampled);
+        }
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
@@ -150,12 +167,21 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         glUniform3f(program_.uniform("uSkyColor"), params.skyColor.x, params.skyColor.y, params.skyColor.z);
         glUniform1f(program_.uniform("uPrefilteredMaxMip"), static_cast<float>(mips - 1));
         glUniform1f(program_.uniform("uIblIntensity"), intensity);
+        if (aerialLut_) {
+          glBindTextureUnit(kAerialInScatterUnit, res.texture(data.aerialIn));
+          glBindTextureUnit(kAerialTransmittanceUnit, res.texture(data.aerialT));
+          glBindSampler(kAerialInScatterUnit, linearSampler_.id());
+          glBindSampler(kAerialTransmittanceUnit, linearSampler_.id());
+          glUniform1f(program_.uniform("uAerialMaxDist"), params.aerial.maxDist);
+        }
         const auto& desc = res.desc(data.hdr);
         glBindImageTexture(0, res.texture(data.hdr), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         program_.dispatchCovering(desc.width, desc.height);
         for (GLuint unit = 4; unit < 9; ++unit)
           glBindSampler(unit, 0);
         glBindSampler(kCloudShadowUnit, 0);
+        glBindSampler(kAerialInScatterUnit, 0);
+        glBindSampler(kAerialTransmittanceUnit, 0);
       });
   return d.hdr;
 }

@@ -22,7 +22,8 @@ struct IblTextures {
 class DeferredLightingPass {
 public:
   // pcfSide: shadow PCF kernel side (4 = 16 taps, 2 = 4 taps; glsl/shadow/cascades.glsl).
-  explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4);
+  // aerialLut: the program applies Params::aerial (the low preset's froxel aerial perspective).
+  explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4, bool aerialLut = false);
   void setIbl(const IblTextures& ibl) { ibl_ = ibl; }
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;
@@ -32,6 +33,7 @@ public:
   struct Params {
     bool writeSky = true; // false when a sky pass already wrote the depth == 0 pixels of hdr
     glm::vec3 skyColor{0.0f};
+    AerialLutData aerial; // applied when the pass was built with aerialLut (then required)
   };
   // The no-cloud-shadow map and zero cloud block as graph imports (clouds off).
   CloudShadowData noCloudShadow(rg::RenderGraph& graph) const;
@@ -43,6 +45,7 @@ public:
 
 private:
   gl::Program program_;
+  bool aerialLut_;
   gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_, noCloudShadow_;
   gl::Buffer noCloudParams_; // zero cloud block: cShadowU.w = 0 reads as "no cloud shadow map"
   gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;

@@ -24,7 +24,8 @@ QualitySettings qualitySettings(Quality q) {
     s.clouds.lightTaps = 1;
     s.clouds.shadowMapSize = 64; // soft cloud shadows: 1.2 units per texel is plenty
     s.clouds.shadowSteps = 12;
-    s.atmosphere.aerialSteps = 4;
+    s.atmosphere.aerialSteps = 4;  // unused with the LUT
+    s.atmosphere.aerialLut = true; // froxel LUT applied in the lighting: no per-pixel march
     s.atmosphere.skyViewSteps = 12;
     s.sky.panoramaWidth = 128;
     s.sky.prefilterSamples = 16;
@@ -93,8 +94,13 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
                                             : "full",
                 s.clouds.minSteps, s.clouds.maxSteps, s.clouds.lightTaps, s.clouds.lightTaps == 1 ? "" : "s");
   out.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
-                s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
+  if (s.atmosphere.aerialLut)
+    std::snprintf(buf, sizeof buf,
+                  "Aerial perspective: 32^3 froxel LUT in the lighting; sky-view LUT %d steps",
+                  s.atmosphere.skyViewSteps);
+  else
+    std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
+                  s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
   out.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "IBL bake: %dx%d panorama, %d prefilter samples", s.sky.panoramaWidth,
                 s.sky.panoramaWidth / 2, s.sky.prefilterSamples);

@@ -47,6 +47,13 @@ struct AtmosphereLutData {
   rg::TextureHandle transmittance, multiScat, skyView;
 };
 
+// The low preset's aerial-perspective froxel volumes (AerialLut::add): the lighting applies them when
+// both are valid. maxDist: the distance of the last slice (slice k at maxDist * (k / (slices-1))^2).
+struct AerialLutData {
+  rg::TextureHandle inScatter, transmittance;
+  float maxDist = 0.0f;
+};
+
 // IBL maps as graph handles (DynamicSky::addBakePass / import, or DeferredLightingPass::importIbl).
 // irradiance holds E(n)/pi; prefiltered has prefilteredMips roughness levels.
 struct IblData {

@@ -51,7 +51,8 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
           gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
       output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"),
       whiteAo_(makeWhite("renderer.whiteAo")), shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
-      lighting_(loader, options.shadowPcfSide), exposure_(loader), gizmo_(loader), composite_(loader) {
+      lighting_(loader, options.shadowPcfSide, options.features.sky && options.atmosphereQuality.aerialLut),
+      exposure_(loader), gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
   auto progress = [&](float p, const char* label) {
     if (options.progress)
@@ -63,6 +64,8 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
     atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality);
     atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight, options.atmosphereEarthKm);
     sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure, options.skyQuality);
+    if (options.atmosphereQuality.aerialLut)
+      aerialLut_ = std::make_unique<AerialLut>(loader);
   }
   if (f.clouds) {
     // The clouds are lit through the atmosphere's transmittance LUT and hazed by its sky view.

@@ -6,6 +6,7 @@
 #include "gl/buffer.h"
 #include "gl/shader_loader.h"
 #include "gl/texture.h"
+#include "passes/aerial_lut.h"
 #include "passes/atmosphere.h"
 #include "passes/bloom.h"
 #include "passes/cascades.h"
@@ -137,6 +138,7 @@ private:
   CompositePass composite_;
   std::unique_ptr<Atmosphere> atmosphere_;
   std::unique_ptr<DynamicSky> sky_;
+  std::unique_ptr<AerialLut> aerialLut_; // low preset: aerial perspective folded into the lighting
   std::unique_ptr<Gtao> gtao_;
   std::unique_ptr<PlanetClouds> clouds_;
   std::unique_ptr<Taa> taa_;

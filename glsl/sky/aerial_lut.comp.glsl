@@ -1,0 +1,60 @@
+#version 450 core
+// Aerial-perspective froxel LUT (AtmosphereQuality::aerialLut, the low preset): for each column of a
+// screen-aligned grid, the in-scatter (rgb) and transmittance (rgb) from the camera to each slice's
+// distance, slice k at uMaxDist * (k / (slices - 1))^2 (slice 0 is the camera: nothing). One step per
+// slice through the same medium, phases, planet shadow and multiple-scattering term as
+// integrateScattering (lib/atmosphere.glsl), ground ignored (the surface ends the ray, the lighting
+// looks its distance up). The deferred lighting applies it (AERIAL_LUT): 2 trilinear fetches per pixel
+// instead of a per-pixel march. uMaxDist reaches the far side of the top sphere, so clamping is exact.
+#include "lib/atmosphere.glsl"
+#include "lib/view_uniforms.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rgba16f) uniform writeonly image3D uInScatter;
+layout(binding = 1, rgba16f) uniform writeonly image3D uTransmittance;
+uniform float uMaxDist;
+
+void main() {
+  ivec3 size = imageSize(uInScatter);
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, size.xy))) return;
+  vec2 ndc = (vec2(p) + 0.5) / vec2(size.xy) * 2.0 - 1.0;
+  vec4 nearH = uInvViewProj * vec4(ndc, 1.0, 1.0); // reverse-Z: depth 1 is the near plane
+  vec3 ro = uCameraPos.xyz;
+  vec3 rd = normalize(nearH.xyz / nearH.w - ro);
+  vec3 sunDir = normalize(uTowardSun.xyz);
+  float cosTheta = dot(rd, sunDir);
+  float phaseR = rayleighPhase(cosTheta), phaseM = miePhase(aMieExt.w, cosTheta);
+  vec2 top = raySphereRange(ro, rd, topRadius());
+  bool miss = top.y < 0.0 || top.x > top.y;
+  float t0 = miss ? 0.0 : max(top.x, 0.0), t1 = miss ? 0.0 : top.y; // the medium along the ray
+
+  vec3 L = vec3(0.0), T = vec3(1.0);
+  imageStore(uInScatter, ivec3(p, 0), vec4(L, 1.0));
+  imageStore(uTransmittance, ivec3(p, 0), vec4(T, 1.0));
+  float prev = 0.0;
+  for (int k = 1; k < size.z; ++k) {
+    float s = float(k) / float(size.z - 1);
+    float d = uMaxDist * s * s;
+    float a = clamp(prev, t0, t1), b = clamp(d, t0, t1);
+    float dt = b - a;
+    if (dt > 0.0) {
+      vec3 q = ro + rd * (a + 0.5 * dt);
+      float r = length(q);
+      vec3 up = q / r;
+      Medium m = sampleMedium(r - bottomRadius());
+      vec3 stepT = exp(-m.extinction * dt);
+      float sunZenithCos = dot(sunDir, up);
+      vec3 toSun = transmittanceToTop(r, sunZenithCos);
+      float shadow = raySphereNearest(q + up * kPlanetEps, sunDir, bottomRadius()) > 0.0 ? 0.0 : 1.0;
+      vec3 scattering = m.rayleighScattering + m.mieScattering;
+      vec3 phaseScat = m.rayleighScattering * phaseR + m.mieScattering * phaseM;
+      vec3 S = aSun.rgb * (shadow * toSun * phaseScat + multiScattering(r, sunZenithCos) * scattering);
+      vec3 ext = max(m.extinction, vec3(1e-7));
+      L += T * (S - S * stepT) / ext;
+      T *= stepT;
+    }
+    prev = d;
+    imageStore(uInScatter, ivec3(p, k), vec4(L, 1.0));
+    imageStore(uTransmittance, ivec3(p, k), vec4(T, 1.0));
+  }
+}
