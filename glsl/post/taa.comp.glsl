@@ -1,6 +1,8 @@
 #version 450 core
 // TAA resolve: reproject the history with the G-buffer motion (dilated to the closest depth in 3x3),
 // clip it to the current 3x3 neighbourhood's variance box in YCoCg, blend 1/(1+luma)-weighted.
+// TAA_CROSS (the low preset) reads a 5-tap cross instead of the 3x3 block and one bilinear history tap
+// instead of the 5-tap Catmull-Rom: 11 fetches per pixel instead of 25.
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0) uniform sampler2D uCurrent;
@@ -12,6 +14,11 @@ uniform int uHistoryValid;
 uniform float uBlend;   // weight of the current frame
 uniform float uGamma;   // variance box half-size in standard deviations
 uniform int uClip;      // 0 disables the neighbourhood clip (tests show the ghost it prevents)
+#ifdef TAA_CROSS
+const int kTapCount = 5; // the low preset's cross neighbourhood
+#else
+const int kTapCount = 9; // 3x3
+#endif
 
 vec3 toYCoCg(vec3 c) {
   return vec3(dot(c, vec3(0.25, 0.5, 0.25)), dot(c, vec3(0.5, 0.0, -0.5)), dot(c, vec3(-0.25, 0.5, -0.25)));
@@ -54,27 +61,37 @@ void main() {
   vec3 m1 = vec3(0.0), m2 = vec3(0.0), lo = vec3(1e30), hi = vec3(-1e30);
   float closest = -1.0;
   ivec2 closestP = p;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x) {
-      ivec2 q = clamp(p + ivec2(x, y), ivec2(0), size - 1);
-      vec3 c = toYCoCg(texelFetch(uCurrent, q, 0).rgb);
-      m1 += c;
-      m2 += c * c;
-      lo = min(lo, c);
-      hi = max(hi, c);
-      float d = texelFetch(uDepth, q, 0).r;
-      if (d > closest) closest = d, closestP = q; // reverse-Z: larger is nearer
-    }
+#ifdef TAA_CROSS
+  // Low preset (TaaSettings::crossNeighbourhood): the centre and its 4 direct neighbours.
+  const ivec2 kTaps[kTapCount] = ivec2[](ivec2(0, 0), ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
+  for (int i = 0; i < kTapCount; ++i) {
+    ivec2 q = clamp(p + kTaps[i], ivec2(0), size - 1);
+#else
+  for (int i = 0; i < kTapCount; ++i) {
+    ivec2 q = clamp(p + ivec2(i % 3 - 1, i / 3 - 1), ivec2(0), size - 1);
+#endif
+    vec3 c = toYCoCg(texelFetch(uCurrent, q, 0).rgb);
+    m1 += c;
+    m2 += c * c;
+    lo = min(lo, c);
+    hi = max(hi, c);
+    float d = texelFetch(uDepth, q, 0).r;
+    if (d > closest) closest = d, closestP = q; // reverse-Z: larger is nearer
+  }
   vec2 uv = (vec2(p) + 0.5) / vec2(size);
   vec2 prevUv = uv - texelFetch(uMotion, closestP, 0).rg;
   if (any(lessThan(prevUv, vec2(0.0))) || any(greaterThan(prevUv, vec2(1.0)))) {
     imageStore(uOut, p, vec4(cur, 1.0)); // history was off-screen: nothing to reuse
     return;
   }
+#ifdef TAA_CROSS
+  vec3 hist = toYCoCg(max(textureLod(uHistory, prevUv, 0.0).rgb, vec3(0.0))); // bilinear
+#else
   vec3 hist = toYCoCg(sampleHistory(prevUv, vec2(size)));
+#endif
   vec3 c = toYCoCg(cur);
   if (uClip != 0) {
-    vec3 mu = m1 / 9.0, sigma = sqrt(max(m2 / 9.0 - mu * mu, 0.0));
+    vec3 mu = m1 / float(kTapCount), sigma = sqrt(max(m2 / float(kTapCount) - mu * mu, 0.0));
     // The variance box, intersected with the min/max box so it never grows past the neighbourhood,
     // and stretched to hold the centre sample: an isolated highlight lies outside its own variance
     // box, and clipping the history below it would dim it for good.

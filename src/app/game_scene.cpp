@@ -76,6 +76,7 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.clouds.coverage = 0.38f;
   ro.clouds.quality = quality_.clouds;
   ro.bloom = quality_.bloom;
+  ro.taa = quality_.taa;
   ro.atmosphereQuality = quality_.atmosphere;
   ro.skyQuality = quality_.sky;
   ro.renderScale = renderScale;

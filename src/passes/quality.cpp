@@ -29,7 +29,8 @@ QualitySettings qualitySettings(Quality q) {
     s.atmosphere.skyViewSteps = 12;
     s.sky.panoramaWidth = 128;
     s.sky.prefilterSamples = 16;
-    s.renderScale = 0.7f; // half the pixels: the frame is mostly per-pixel work on llvmpipe
+    s.taa.crossNeighbourhood = true; // 5-tap clip box, bilinear history: 11 fetches instead of 25
+    s.renderScale = 0.7f;            // half the pixels: the frame is mostly per-pixel work on llvmpipe
     break;
   case Quality::Medium:
     s.shadowCascades = 3;
@@ -107,7 +108,9 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
   out.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "Bloom: %d levels", s.bloom.maxLevels);
   out.emplace_back(buf);
-  out.emplace_back("TAA: on (hides the cheaper effects' noise)");
+  out.emplace_back(s.taa.crossNeighbourhood
+                       ? "TAA: on, 5-tap cross clip box (hides the cheaper effects' noise)"
+                       : "TAA: on (hides the cheaper effects' noise)");
   std::snprintf(buf, sizeof buf, "Render scale: %.0f%% of the output, bilinear upsample",
                 s.renderScale * 100.0f);
   out.emplace_back(buf);

@@ -9,6 +9,7 @@
 #include "passes/clouds.h"
 #include "passes/dynamic_sky.h"
 #include "passes/gtao.h"
+#include "passes/taa.h"
 
 #include <optional>
 #include <string>
@@ -30,6 +31,7 @@ struct QualitySettings {
   CloudQuality clouds;
   AtmosphereQuality atmosphere;
   DynamicSkyQuality sky;
+  TaaSettings taa;
   // Internal resolution / output (RendererOptions::renderScale): every pass runs on fewer pixels and
   // the composite upsamples; the HUD stays at the output size.
   float renderScale = 1.0f;

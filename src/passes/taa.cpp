@@ -4,7 +4,9 @@
 namespace terranaut::passes {
 
 Taa::Taa(const gl::ShaderLoader& loader, TaaSettings settings)
-    : settings_(settings), resolve_(gl::Program::compute(loader, "post/taa.comp.glsl")),
+    : settings_(settings),
+      resolve_(settings.crossNeighbourhood ? gl::Program::compute(loader, "post/taa.comp.glsl", {"TAA_CROSS"})
+                                           : gl::Program::compute(loader, "post/taa.comp.glsl")),
       linear_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "taa.linear") {}
 
 rg::TextureHandle Taa::add(rg::RenderGraph& graph, rg::TextureHandle hdr, const GBufferData& g,

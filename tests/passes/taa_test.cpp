@@ -95,9 +95,8 @@ TEST(Taa, FirstFrameAndResetOutputTheCurrentFrame) {
   EXPECT_NO_GL_ERRORS();
 }
 
-TEST(Taa, StaticSceneConvergesAndDampsJitterFlicker) {
-  REQUIRE_GL();
-  TaaScene t;
+void convergesAndDampsJitterFlicker(passes::TaaSettings settings) {
+  TaaScene t(settings);
   double inputFlicker = 0.0, outputFlicker = 0.0;
   constexpr int kFrames = 48, kMeasured = 16;
   for (int f = 0; f < kFrames; ++f) {
@@ -112,6 +111,19 @@ TEST(Taa, StaticSceneConvergesAndDampsJitterFlicker) {
   EXPECT_NO_GL_ERRORS();
 }
 
+TEST(Taa, StaticSceneConvergesAndDampsJitterFlicker) {
+  REQUIRE_GL();
+  convergesAndDampsJitterFlicker({});
+}
+
+// The low preset's variant (5-tap cross clip box, bilinear history) still damps the jitter.
+TEST(Taa, CrossNeighbourhoodConvergesAndDampsJitterFlicker) {
+  REQUIRE_GL();
+  passes::TaaSettings s;
+  s.crossNeighbourhood = true;
+  convergesAndDampsJitterFlicker(s);
+}
+
 TEST(Taa, StaticSceneWithoutJitterConvergesToTheFrame) {
   REQUIRE_GL();
   TaaScene t({}, false);
@@ -124,9 +136,10 @@ TEST(Taa, StaticSceneWithoutJitterConvergesToTheFrame) {
 
 // The red sphere slides right; the test drawer reports zero motion for it (it assumes static
 // geometry), so history there is stale and only the neighbourhood clip can remove it.
-double ghostRatio(bool clip) {
+double ghostRatio(bool clip, bool cross = false) {
   passes::TaaSettings s;
   s.clip = clip;
+  s.crossNeighbourhood = cross;
   TaaScene t(s);
   std::vector<bool> prevMask(t.pixels(), false);
   double ghost = 0.0, contrast = 0.0;
@@ -166,6 +179,11 @@ double ghostRatio(bool clip) {
 TEST(Taa, MovingEdgeDoesNotGhostBeyondTheClamp) {
   REQUIRE_GL();
   EXPECT_LT(ghostRatio(true), 0.1);
+}
+
+TEST(Taa, CrossNeighbourhoodEdgeDoesNotGhostBeyondTheClamp) { // the low preset's clip box
+  REQUIRE_GL();
+  EXPECT_LT(ghostRatio(true, true), 0.1);
 }
 
 TEST(Taa, WithoutTheClipTheSameEdgeGhosts) { // the control: the metric above can fail
