@@ -3,17 +3,21 @@
 // clip it to the current 3x3 neighbourhood's variance box in YCoCg, blend 1/(1+luma)-weighted.
 // TAA_CROSS (the low preset) reads a 5-tap cross instead of the 3x3 block and one bilinear history tap
 // instead of the 5-tap Catmull-Rom: 11 fetches per pixel instead of 25.
+#include "lib/compute.glsl"
+#include "lib/gbuffer.glsl"
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D uCurrent;
-layout(binding = 1) uniform sampler2D uHistory; // bilinear, clamp to edge
-layout(binding = 2) uniform sampler2D uMotion;  // current - previous, UV units
-layout(binding = 3) uniform sampler2D uDepth;   // reverse-Z
-layout(binding = 0, rgba16f) uniform writeonly image2D uOut;
-uniform int uHistoryValid;
-uniform float uBlend;   // weight of the current frame
-uniform float uGamma;   // variance box half-size in standard deviations
-uniform int uClip;      // 0 disables the neighbourhood clip (tests show the ghost it prevents)
+layout(binding = TAA_CURRENT_UNIT) uniform sampler2D uCurrent;
+layout(binding = TAA_HISTORY_UNIT) uniform sampler2D uHistory; // bilinear, clamp to edge
+layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
+// Mirror: passes::TaaParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform TaaParams {
+  int uHistoryValid;
+  float uBlend; // weight of the current frame
+  float uGamma; // variance box half-size in standard deviations
+  int uClip;    // 0 disables the neighbourhood clip (tests show the ghost it prevents)
+};
 #ifdef TAA_CROSS
 const int kTapCount = 5; // the low preset's cross neighbourhood
 #else
@@ -50,9 +54,7 @@ vec3 sampleHistory(vec2 uv, vec2 size) {
 }
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  ivec2 size = imageSize(uOut);
-  if (any(greaterThanEqual(p, size))) return;
+  COMPUTE_TEXEL(p, size, uOut);
   vec3 cur = texelFetch(uCurrent, p, 0).rgb;
   if (uHistoryValid == 0) {
     imageStore(uOut, p, vec4(cur, 1.0));
@@ -67,7 +69,7 @@ void main() {
   for (int i = 0; i < kTapCount; ++i) {
     ivec2 q = clamp(p + kTaps[i], ivec2(0), size - 1);
 #else
-  for (int i = 0; i < kTapCount; ++i) {
+  for (int i = 0; i < kTapCount; ++i) { // 3x3, row by row
     ivec2 q = clamp(p + ivec2(i % 3 - 1, i / 3 - 1), ivec2(0), size - 1);
 #endif
     vec3 c = toYCoCg(texelFetch(uCurrent, q, 0).rgb);
@@ -78,14 +80,14 @@ void main() {
     float d = texelFetch(uDepth, q, 0).r;
     if (d > closest) closest = d, closestP = q; // reverse-Z: larger is nearer
   }
-  vec2 uv = (vec2(p) + 0.5) / vec2(size);
+  vec2 uv = texelUv(p, size);
   vec2 prevUv = uv - texelFetch(uMotion, closestP, 0).rg;
   if (any(lessThan(prevUv, vec2(0.0))) || any(greaterThan(prevUv, vec2(1.0)))) {
     imageStore(uOut, p, vec4(cur, 1.0)); // history was off-screen: nothing to reuse
     return;
   }
 #ifdef TAA_CROSS
-  vec3 hist = toYCoCg(max(textureLod(uHistory, prevUv, 0.0).rgb, vec3(0.0))); // bilinear
+  vec3 hist = toYCoCg(max(textureLod(uHistory, prevUv, 0.0).rgb, vec3(0.0))); // one bilinear tap
 #else
   vec3 hist = toYCoCg(sampleHistory(prevUv, vec2(size)));
 #endif

@@ -7,10 +7,11 @@
 // looks its distance up). The deferred lighting applies it (AERIAL_LUT): 2 trilinear fetches per pixel
 // instead of a per-pixel march. uMaxDist reaches the far side of the top sphere, so clamping is exact.
 #include "lib/atmosphere.glsl"
+#include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba16f) uniform writeonly image3D uInScatter;
-layout(binding = 1, rgba16f) uniform writeonly image3D uTransmittance;
+layout(binding = AERIAL_INSCATTER_IMAGE, rgba16f) uniform writeonly image3D uInScatter;
+layout(binding = AERIAL_TRANSMITTANCE_IMAGE, rgba16f) uniform writeonly image3D uTransmittance;
 uniform float uMaxDist;
 
 void main() {

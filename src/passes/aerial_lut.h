@@ -22,8 +22,9 @@ public:
   explicit AerialLut(const gl::ShaderLoader& loader);
   // The LUT pass (after Atmosphere::addSkyPass, which keeps the atmosphere's own LUTs current) for the
   // camera at cameraPos; topRadius: the atmosphere's outer radius (the last slice reaches past it).
-  AerialLutData add(rg::RenderGraph& graph, const Atmosphere& atmosphere, glm::vec3 cameraPos,
-                    float topRadius);
+  // luts: this frame's atmosphere LUT handles (addSkyPass's lutsOut).
+  AerialLutData add(rg::RenderGraph& graph, const Atmosphere& atmosphere, const AtmosphereLutData& luts,
+                    glm::vec3 cameraPos, float topRadius);
 
 private:
   gl::Program program_;
