@@ -33,14 +33,17 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   AtmosphereLutData skyLuts; // the sky pass's LUTs, which light and haze the clouds
   if (atmosphere_)
     hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts);
-  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow,
-                      {!atmosphere_, options_.skyColor});
+  DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}};
+  if (aerialLut_) // the low preset hazes in the lighting; the gizmo is then drawn unhazed
+    lit.aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
+                                 options_.planetRadius + options_.atmosphereHeight);
+  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, lit);
   f.hdrLit = hdr;
   f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
 
   if (in.brush.visible)
-    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush);
-  if (atmosphere_)
+    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush, view_.viewProj);
+  if (atmosphere_ && !aerialLut_)
     hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
   if (clouds_ && in.clouds)
     hdr = clouds_->add(g, hdr, f.gbuffer.depth, atmosphere_ ? &skyLuts : nullptr, in, renderSize_);

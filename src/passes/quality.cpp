@@ -26,11 +26,13 @@ QualitySettings qualitySettings(Quality q) {
     s.clouds.lightTaps = 1;
     s.clouds.shadowMapSize = 64; // soft cloud shadows: 1.2 units per texel is plenty
     s.clouds.shadowSteps = 12;
-    s.atmosphere.aerialSteps = 4;
+    s.atmosphere.aerialSteps = 4;  // unused with the LUT
+    s.atmosphere.aerialLut = true; // froxel LUT applied in the lighting: no per-pixel march
     s.atmosphere.skyViewSteps = 12;
     s.sky.panoramaWidth = 128;
     s.sky.prefilterSamples = 16;
-    s.renderScale = 0.7f; // half the pixels: the frame is mostly per-pixel work on llvmpipe
+    s.taa.crossNeighbourhood = true; // 5-tap clip box, bilinear history: 11 fetches instead of 25
+    s.renderScale = 0.7f;            // half the pixels: the frame is mostly per-pixel work on llvmpipe
     break;
   case Quality::Medium:
     s.shadowCascades = 3;
@@ -95,15 +97,22 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
                                             : "full",
                 s.clouds.minSteps, s.clouds.maxSteps, s.clouds.lightTaps, s.clouds.lightTaps == 1 ? "" : "s");
   out.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
-                s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
+  if (s.atmosphere.aerialLut)
+    std::snprintf(buf, sizeof buf,
+                  "Aerial perspective: 32^3 froxel LUT in the lighting; sky-view LUT %d steps",
+                  s.atmosphere.skyViewSteps);
+  else
+    std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
+                  s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
   out.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "IBL bake: %dx%d panorama, %d prefilter samples", s.sky.panoramaWidth,
                 s.sky.panoramaWidth / 2, s.sky.prefilterSamples);
   out.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "Bloom: %d levels", s.bloom.maxLevels);
   out.emplace_back(buf);
-  out.emplace_back("TAA: on (hides the cheaper effects' noise)");
+  out.emplace_back(s.taa.crossNeighbourhood
+                       ? "TAA: on, 5-tap cross clip box (hides the cheaper effects' noise)"
+                       : "TAA: on (hides the cheaper effects' noise)");
   std::snprintf(buf, sizeof buf, "Render scale: %.0f%% of the output, bilinear upsample",
                 s.renderScale * 100.0f);
   out.emplace_back(buf);

@@ -25,10 +25,14 @@ inline constexpr GLuint kAo = 5;        // AO_UNIT
 inline constexpr GLuint kShadowMap = 6; // SHADOW_MAP_UNIT
 
 // Deferred lighting.
-inline constexpr GLuint kIrradiance = 7;   // LIGHTING_IRRADIANCE_UNIT
-inline constexpr GLuint kPrefiltered = 8;  // LIGHTING_PREFILTERED_UNIT
-inline constexpr GLuint kBrdfLut = 9;      // LIGHTING_BRDF_LUT_UNIT
-inline constexpr GLuint kCloudShadow = 10; // CLOUD_SHADOW_UNIT
+inline constexpr GLuint kIrradiance = 7;               // LIGHTING_IRRADIANCE_UNIT
+inline constexpr GLuint kPrefiltered = 8;              // LIGHTING_PREFILTERED_UNIT
+inline constexpr GLuint kBrdfLut = 9;                  // LIGHTING_BRDF_LUT_UNIT
+inline constexpr GLuint kCloudShadow = 10;             // CLOUD_SHADOW_UNIT
+inline constexpr GLuint kAerialInScatter = 11;         // LIGHTING_AERIAL_INSCATTER_UNIT
+inline constexpr GLuint kAerialTransmittance = 12;     // LIGHTING_AERIAL_TRANSMITTANCE_UNIT
+inline constexpr GLuint kAerialInScatterImage = 0;     // AERIAL_INSCATTER_IMAGE
+inline constexpr GLuint kAerialTransmittanceImage = 1; // AERIAL_TRANSMITTANCE_IMAGE
 
 // Debug views.
 inline constexpr GLuint kDebugHdr = 7; // DEBUG_HDR_UNIT
