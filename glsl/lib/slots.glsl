@@ -29,6 +29,11 @@
 #define LIGHTING_PREFILTERED_UNIT 8
 #define LIGHTING_BRDF_LUT_UNIT 9
 #define CLOUD_SHADOW_UNIT 10 // clouds/shadow_sample.glsl
+// The low preset's froxel aerial perspective (sky/aerial_lut.comp.glsl writes it, the lighting reads it).
+#define LIGHTING_AERIAL_INSCATTER_UNIT 11
+#define LIGHTING_AERIAL_TRANSMITTANCE_UNIT 12
+#define AERIAL_INSCATTER_IMAGE 0
+#define AERIAL_TRANSMITTANCE_IMAGE 1
 
 // Debug views (debug/debug_view.comp.glsl).
 #define DEBUG_HDR_UNIT 7

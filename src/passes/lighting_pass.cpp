@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -56,10 +57,19 @@ gl::Texture makeNoCloudShadow() {
 }
 } // namespace
 
-DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide)
-    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
-                                    {"SHADOW_PCF_SIDE " + std::to_string(pcfSide)})),
-      fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
+namespace {
+std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut) {
+  std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide)};
+  if (aerialLut)
+    d.emplace_back("AERIAL_LUT");
+  return d;
+}
+} // namespace
+
+DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut)
+    : program_(
+          gl::Program::compute(loader, "lighting/deferred.comp.glsl", lightingDefines(pcfSide, aerialLut))),
+      aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
       fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),
       noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams,
@@ -112,9 +122,11 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
                                             Params params) {
   struct Data {
     GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow;
+    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow, aerialIn, aerialT;
     rg::BufferHandle cloudParams;
   };
+  if (aerialLut_ && !(params.aerial.inScatter.valid() && params.aerial.transmittance.valid()))
+    throw std::invalid_argument("DeferredLightingPass: built with aerialLut but given no aerial LUT");
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
@@ -129,6 +141,10 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         data.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
         data.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
         data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
+        if (aerialLut_) {
+          data.aerialIn = b.read(params.aerial.inScatter, rg::Usage::Sampled);
+          data.aerialT = b.read(params.aerial.transmittance, rg::Usage::Sampled);
+        }
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
@@ -138,6 +154,7 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         block.writeSky = params.writeSky ? 1 : 0;
         block.prefilteredMaxMip = static_cast<float>(mips - 1);
         block.iblIntensity = intensity;
+        block.aerialMaxDist = params.aerial.maxDist;
         params_.update(block);
         program_.use();
         gl::ScopedBindings bind;
@@ -154,6 +171,9 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
             .uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))
             .uniformBuffer(slots::kPassBlock, params_.id())
             .image(slots::kOutImage, res.texture(data.hdr), GL_WRITE_ONLY, GL_RGBA16F);
+        if (aerialLut_)
+          bind.texture(slots::kAerialInScatter, res.texture(data.aerialIn), linearSampler_.id())
+              .texture(slots::kAerialTransmittance, res.texture(data.aerialT), linearSampler_.id());
         const auto& desc = res.desc(data.hdr);
         program_.dispatchCovering(desc.width, desc.height);
       });
