@@ -4,6 +4,7 @@
 
 #include "gl/debug_output.h"
 #include "passes/render_data.h"
+#include "passes/slots.h"
 #include "planet/mc_tables.h"
 #include "planet/planet_density.h"
 
@@ -176,21 +177,15 @@ bool PlanetGpu::growPool(std::uint64_t vertices) {
 }
 
 void PlanetGpu::addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
-  // addMarchPass finds its buffers in a GeometryBufferHandles on the blackboard; hand it ours.
-  auto& geo = graph.blackboard().add<passes::GeometryBufferHandles>();
-  geo.entries = {handles};
-  addMarchPass(graph);
-  handles = geo.entries.front();
+  addMarchPass(graph, &handles);
 }
 
-void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph) {
+void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph, passes::DrawerBufferHandles* entry) {
   namespace rg = render_graph;
   if (jobs_.empty())
     return;
   ++marchCount_;
 
-  auto* handles = graph.blackboard().tryGet<passes::GeometryBufferHandles>();
-  passes::GeometryBufferHandles::Entry* entry = handles ? handles->find(this) : nullptr;
   rg::BufferHandle vertices = entry && entry->vertices.valid()
                                   ? entry->vertices
                                   : graph.importBuffer("Planet.vertices", {vertices_.size()}, vertices_.id());
@@ -302,7 +297,7 @@ void PlanetGpu::drawIndirect() const {
 
 void PlanetGpu::drawGBuffer(GLuint viewUbo) {
   gbuffer_.use();
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, viewUbo);
+  glBindBufferBase(GL_UNIFORM_BUFFER, passes::slots::kViewBlock, viewUbo);
   drawIndirect();
 }
 

@@ -58,10 +58,10 @@ public:
   // and schedules a march. Throws std::invalid_argument when density.size() != n.
   void sync(PlanetDensity& density);
   // Adds "PlanetMC.march" + "PlanetMC.writeCommands" when a march is scheduled; nothing otherwise.
-  // Uses this drawer's entry in the blackboard's GeometryBufferHandles when the renderer imported the
-  // buffers (and stores the written versions back so the draws order after the march); imports them
-  // itself otherwise. Both passes are side effects so a graph without draws still marches.
-  void addMarchPass(render_graph::RenderGraph& graph);
+  // Uses `entry` (this drawer's handles, passed in by the frame) when the renderer imported the
+  // buffers, and stores the written versions back so the draws order after the march; imports them
+  // itself when null. Both passes are side effects so a graph without draws still marches.
+  void addMarchPass(render_graph::RenderGraph& graph, passes::DrawerBufferHandles* entry = nullptr);
   bool marchScheduled() const { return !jobs_.empty(); }
   std::uint64_t marchCount() const { return marchCount_; }
   const UploadStats& lastUpload() const { return lastUpload_; }

@@ -106,19 +106,18 @@ TEST(PlanetGpuFrame, GraphOrdersDrawsAfterTheMarchWithBarriers) {
   GraphEnv env;
   gpu.sync(d);
   rg::RenderGraph graph(env.runtime);
-  // What the renderer does before its PreGeometry hooks: import the drawer's buffers.
-  auto& geo = graph.blackboard().add<passes::GeometryBufferHandles>();
+  // What Renderer::buildFrame does: import the drawer's buffers and pass its handles to the update,
+  // which stores the written versions back.
   const passes::GeometryBuffers b = gpu.buffers();
-  geo.entries.push_back({&gpu, graph.importBuffer("Planet.vertices", {b.vertexBytes}, b.vertices),
-                         graph.importBuffer("Planet.indirect", {b.indirectBytes}, b.indirect)});
-  gpu.addMarchPass(graph);
+  passes::DrawerBufferHandles entry{&gpu, graph.importBuffer("Planet.vertices", {b.vertexBytes}, b.vertices),
+                                    graph.importBuffer("Planet.indirect", {b.indirectBytes}, b.indirect)};
+  gpu.addGpuUpdate(graph, entry);
   struct Empty {};
   graph.addPass<Empty>(
       "Draw",
       [&](rg::PassBuilder& pb, Empty&) {
-        const passes::GeometryBufferHandles::Entry* e = geo.find(&gpu);
-        pb.read(e->vertices, rg::Usage::VertexPull);
-        pb.read(e->indirect, rg::Usage::IndirectArgs);
+        pb.read(entry.vertices, rg::Usage::VertexPull);
+        pb.read(entry.indirect, rg::Usage::IndirectArgs);
         pb.sideEffect();
       },
       [](const Empty&, rg::PassResources&) {});
