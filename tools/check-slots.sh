@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails (exit 1) on a literal binding slot: a number as the unit/binding argument of a bind call in
-# src/passes/ (glBindTextureUnit, glBindImageTexture, glBindSampler, glBindBufferBase, and
-# gl::ScopedBindings' texture/image/uniformBuffer/storageBuffer), or `binding = <number>` in a
+# src/passes/, src/planet/ or src/astronaut/gpu/ (glBindTextureUnit, glBindImageTexture, glBindSampler,
+# glBindBufferBase, and gl::ScopedBindings' texture/image/uniformBuffer/storageBuffer), or `binding = <number>` in a
 # shader under glsl/ (except glsl/lib/slots.glsl, where the numbers are named, and the planet and
 # astronaut layouts, mirrored by src/planet/mc_gpu_layout.h and src/astronaut/gpu/). Slots are named
 # in glsl/lib/slots.glsl and src/passes/slots.h (tests/passes/slots_test.cpp keeps them equal).
@@ -10,7 +10,7 @@ set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 cd "$root"
 cpp='(glBindTextureUnit|glBindImageTexture|glBindSampler)\( *[0-9]|glBindBufferBase\( *GL_[A-Z_]+, *[0-9]|\.(texture|image|sampler|uniformBuffer|storageBuffer)\( *[0-9]|\.bindBase\( *GL_[A-Z_]+, *[0-9]'
-bad=$( (grep -rnE "$cpp" --include='*.cpp' --include='*.h' src/passes 2>/dev/null || true;
+bad=$( (grep -rnE "$cpp" --include='*.cpp' --include='*.h' src/passes src/planet src/astronaut/gpu 2>/dev/null || true;
         grep -rnE 'binding *= *[0-9]' --include='*.glsl' glsl 2>/dev/null |
           grep -vE '^glsl/(lib/slots\.glsl|planet/|astronaut/)' || true) )
 if [ -n "$bad" ]; then
@@ -18,4 +18,4 @@ if [ -n "$bad" ]; then
   printf '%s\n' "$bad" | sed 's/^/  /' >&2
   exit 1
 fi
-echo "check-slots: no literal binding slot in src/passes/ or the pass shaders"
+echo "check-slots: no literal binding slot in src/passes/, src/planet/, src/astronaut/gpu/ or the pass shaders"

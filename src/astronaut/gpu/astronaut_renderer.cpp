@@ -161,7 +161,7 @@ void AstronautRenderer::drawGBuffer(GLuint /*viewUbo: bound at binding 0 by the 
   gbuffer_.use();
   bindDrawInputs();
   glBindVertexArray(vao_.id());
-  glBindSampler(0, sampler_.id());
+  glBindSampler(kBaseColorUnit, sampler_.id());
   const GLint baseColor = gbuffer_.uniform("uBaseColor"), material = gbuffer_.uniform("uMaterial");
   glUniform1f(gbuffer_.uniform("uOpacity"), opacity_);
   for (const DrawRange& r : draws_) {
@@ -170,11 +170,11 @@ void AstronautRenderer::drawGBuffer(GLuint /*viewUbo: bound at binding 0 by the 
                               : GpuMaterial{};
     glUniform4fv(baseColor, 1, glm::value_ptr(m.baseColor));
     glUniform2f(material, m.roughness, m.metalness);
-    glBindTextureUnit(0, m.texture >= 0 ? textures_[std::size_t(m.texture)].id() : white_.id());
+    glBindTextureUnit(kBaseColorUnit, m.texture >= 0 ? textures_[std::size_t(m.texture)].id() : white_.id());
     glDrawElements(GL_TRIANGLES, GLsizei(r.indexCount), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(std::uintptr_t(r.firstIndex) * sizeof(std::uint32_t)));
   }
-  glBindSampler(0, 0);
+  glBindSampler(kBaseColorUnit, 0);
   glBindVertexArray(GLuint(prevVao));
 }
 

@@ -24,4 +24,7 @@ enum SkinBinding : unsigned {
   kUvs = 8,
 };
 
+// Texture unit of uBaseColorTex in glsl/astronaut/astronaut.frag.glsl (`layout(binding = 0)`).
+inline constexpr unsigned kBaseColorUnit = 0;
+
 } // namespace terranaut::astronaut::gpu
