@@ -15,12 +15,12 @@ option(TERRANAUT_TESTS "Build tests and benchmarks" ON)
 # Everything (game, tools, tests) under AddressSanitizer + UndefinedBehaviorSanitizer, in a build dir of
 # its own: tools/sanitized-e2e.sh configures build-asan/ with it and runs the game's scripted sessions.
 option(TERRANAUT_SANITIZE "Build with -fsanitize=address,undefined (see tools/sanitized-e2e.sh)" OFF)
+include(cmake/sanitizers.cmake)
 if(TERRANAUT_SANITIZE)
   # -Wno-maybe-uninitialized: GCC 12 reports false positives inside libstdc++ (std::regex's
   # std::function) once ASan instruments it; the normal build keeps the warning.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(${TERRANAUT_SANITIZER_FLAGS} -Wno-maybe-uninitialized)
+  add_link_options(${TERRANAUT_SANITIZER_FLAGS})
 endif()
 
 # ccache when the machine has it (developer machines); a bare machine builds without it.

@@ -47,8 +47,8 @@ file(GLOB ASTRONAUT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/ast
 add_executable(gltf_corpus_sanitized ${ASTRONAUT_LOADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/astronaut/corpus/corpus_main.cpp)
 target_include_directories(gltf_corpus_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(gltf_corpus_sanitized PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
-target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS} -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_link_options(gltf_corpus_sanitized PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
+target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS})
+terranaut_sanitize(gltf_corpus_sanitized PRIVATE)
 target_link_libraries(gltf_corpus_sanitized PRIVATE TinyGLTF::TinyGLTF glm::glm PkgConfig::STB)
 file(GLOB ASTRONAUT_GOOD_MODELS ${CMAKE_SOURCE_DIR}/tests/data/gltf/*.gltf)
 add_test(NAME gltf_corpus_sanitized

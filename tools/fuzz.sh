@@ -43,10 +43,9 @@ for n in "${names[@]}"; do
   mkdir -p "fuzz-corpus/$n"
   dict=() seeds=("$root/tests/fuzz/corpus/$n")
   [[ -f $root/tests/fuzz/dict/$n.dict ]] && dict=(-dict="$root/tests/fuzz/dict/$n.dict")
-  case $n in
-  gltf) seeds+=("$root/tests/data/gltf" "$root/tests/data/gltf_broken") ;;
-  input_script) seeds+=("$root/assets/scripts" "$root/tests/data/scripts") ;;
-  esac
+  while read -r harness dirs; do # the extra seed folders (tests/fuzz/seeds.txt)
+    if [[ $harness == "$n" ]]; then for d in $dirs; do seeds+=("$root/$d"); done; fi
+  done <"$root/tests/fuzz/seeds.txt"
   echo "fuzz.sh: $n for ${seconds}s" >&2
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "./fuzz_$n" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=768 -print_final_stats=1 \

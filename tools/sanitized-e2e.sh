@@ -31,24 +31,32 @@ dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 [[ -f $dri ]] && preload=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$dri")
 failures=0 n=0
 
-# run NAME EXPECTED_RC ARGS...: one session; its stderr is kept in $out/NAME.err.
-run() {
+# check NAME EXPECTED_RC COMMAND...: one run (under the driver preload); its stdout and stderr are kept
+# in $out/NAME.out and $out/NAME.err. It fails on another exit code or any sanitizer report.
+check() {
   local name=$1 want=$2
   shift 2
   n=$((n + 1))
   local start=$SECONDS rc=0
-  (cd "$root" && "${preload[@]}" "$bin" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
+  (cd "$root" && "${preload[@]}" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
   local report=""
   if grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" "$out/$name.err"; then
     report=" (sanitizer report)"
   fi
   if [[ $rc -ne $want || -n $report ]]; then
     failures=$((failures + 1))
-    echo "sanitized-e2e: FAIL $name: exit $rc, expected $want$report; stderr ($out/$name.err):" >&2
+    echo "sanitized-e2e: FAIL $name: exit $rc, expected $want$report; stderr ($out/$name.err), end of stdout:" >&2
     head -40 "$out/$name.err" >&2
+    tail -n 20 "$out/$name.out" >&2
   else
     echo "sanitized-e2e: ok   $name ($((SECONDS - start)) s)"
   fi
+}
+# run NAME EXPECTED_RC ARGS...: one game session.
+run() {
+  local name=$1 want=$2
+  shift 2
+  check "$name" "$want" "$bin" "$@"
 }
 
 common=(--headless --size "$size" --grid 32)
@@ -79,16 +87,8 @@ run bad_model 3 --headless --size "$size" --backend egl --frames 2 --view-model 
 run bad_flags 2 --size 0x0
 
 # The soak under LSan: live GL objects back to baseline, no GL error, no leak at exit.
-n=$((n + 1))
-start=$SECONDS
-if TERRANAUT_SOAK_FRAMES=${SOAK_FRAMES:-900} TERRANAUT_BIN=$bin "${preload[@]}" "$build/tests/soak_sanitized" --gtest_filter='Soak.*' \
-  >"$out/soak.out" 2>"$out/soak.err"; then
-  echo "sanitized-e2e: ok   soak, ${SOAK_FRAMES:-900} frames ($((SECONDS - start)) s)"
-else
-  failures=$((failures + 1))
-  echo "sanitized-e2e: FAIL soak ($out/soak.out, $out/soak.err):" >&2
-  tail -n 40 "$out/soak.out" "$out/soak.err" >&2
-fi
+check soak 0 env TERRANAUT_SOAK_FRAMES="${SOAK_FRAMES:-900}" TERRANAUT_BIN="$bin" "$build/tests/soak_sanitized" \
+  --gtest_filter='Soak.*'
 
 if ((failures)); then
   echo "sanitized-e2e: $failures of $n sessions failed" >&2

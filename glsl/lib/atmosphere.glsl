@@ -117,6 +117,32 @@ struct ScatteringResult {
   vec3 multiScatAs1;  // multiple-scattering LUT helper (f_ms integrand)
 };
 
+// One integration step of length dt around the point p: the medium there, lit by the sun (planet shadow,
+// transmittance to the top, phases) and the multiple-scattering LUT term. Shared by integrateScattering
+// and the aerial-perspective LUT (sky/aerial_lut.comp.glsl), which march different step layouts.
+struct ScatterStep {
+  vec3 source;        // in-scatter per unit length (S)
+  vec3 transmittance; // over the step
+  vec3 scattering;    // Rayleigh + Mie scattering coefficients
+  vec3 extinction;    // clamped away from 0: the energy-conserving integral divides by it
+};
+ScatterStep scatterStep(vec3 p, float dt, vec3 sunDir, vec3 sunIllum, float phaseR, float phaseM, bool useMultiScat) {
+  float r = length(p);
+  vec3 up = p / r;
+  Medium m = sampleMedium(r - bottomRadius());
+  ScatterStep st;
+  st.transmittance = exp(-m.extinction * dt);
+  float sunZenithCos = dot(sunDir, up);
+  vec3 toSun = transmittanceToTop(r, sunZenithCos);
+  float shadow = raySphereNearest(p + up * kPlanetEps, sunDir, bottomRadius()) > 0.0 ? 0.0 : 1.0;
+  st.scattering = m.rayleighScattering + m.mieScattering;
+  vec3 phaseScat = m.rayleighScattering * phaseR + m.mieScattering * phaseM;
+  vec3 ms = useMultiScat ? multiScattering(r, sunZenithCos) : vec3(0.0);
+  st.source = sunIllum * (shadow * toSun * phaseScat + ms * st.scattering);
+  st.extinction = max(m.extinction, vec3(1e-7));
+  return st;
+}
+
 // Hillaire 2020 single scattering + multiple-scattering LUT term, energy-conserving step integration.
 // isotropic: uniform phase (multiple-scattering LUT); addGround: Lambertian ground if the ray hits it.
 // tLimit < 0: no limit (otherwise stop at that distance, e.g. scene depth for aerial perspective).
@@ -144,22 +170,10 @@ ScatteringResult integrateScattering(vec3 ro, vec3 rd, vec3 sunDir, vec3 sunIllu
   float dt = (tEnd - tStart) / float(steps);
   for (int i = 0; i < steps; ++i) {
     float t = tStart + (float(i) + 0.3) * dt; // Hillaire's 0.3 offset within the segment
-    vec3 p = ro + rd * t;
-    float r = length(p);
-    vec3 up = p / r;
-    Medium m = sampleMedium(r - bottomRadius());
-    vec3 stepT = exp(-m.extinction * dt);
-    float sunZenithCos = dot(sunDir, up);
-    vec3 toSun = transmittanceToTop(r, sunZenithCos);
-    float shadow = raySphereNearest(p + up * kPlanetEps, sunDir, bottomRadius()) > 0.0 ? 0.0 : 1.0;
-    vec3 scattering = m.rayleighScattering + m.mieScattering;
-    vec3 phaseScat = m.rayleighScattering * phaseR + m.mieScattering * phaseM;
-    vec3 ms = useMultiScat ? multiScattering(r, sunZenithCos) : vec3(0.0);
-    vec3 S = sunIllum * (shadow * toSun * phaseScat + ms * scattering);
-    vec3 ext = max(m.extinction, vec3(1e-7));
-    res.luminance += res.transmittance * (S - S * stepT) / ext;
-    res.multiScatAs1 += res.transmittance * (scattering - scattering * stepT) / ext;
-    res.transmittance *= stepT;
+    ScatterStep st = scatterStep(ro + rd * t, dt, sunDir, sunIllum, phaseR, phaseM, useMultiScat);
+    res.luminance += res.transmittance * (st.source - st.source * st.transmittance) / st.extinction;
+    res.multiScatAs1 += res.transmittance * (st.scattering - st.scattering * st.transmittance) / st.extinction;
+    res.transmittance *= st.transmittance;
   }
   if (addGround && hitsGround) {
     vec3 p = ro + rd * tGround;

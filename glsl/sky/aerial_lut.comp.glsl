@@ -2,10 +2,10 @@
 // Aerial-perspective froxel LUT (AtmosphereQuality::aerialLut, the low preset): for each column of a
 // screen-aligned grid, the in-scatter (rgb) and transmittance (rgb) from the camera to each slice's
 // distance, slice k at uMaxDist * (k / (slices - 1))^2 (slice 0 is the camera: nothing). One step per
-// slice through the same medium, phases, planet shadow and multiple-scattering term as
-// integrateScattering (lib/atmosphere.glsl), ground ignored (the surface ends the ray, the lighting
-// looks its distance up). The deferred lighting applies it (AERIAL_LUT): 2 trilinear fetches per pixel
-// instead of a per-pixel march. uMaxDist reaches the far side of the top sphere, so clamping is exact.
+// slice, the same scatterStep (lib/atmosphere.glsl) as integrateScattering's, ground ignored (the
+// surface ends the ray, the lighting looks its distance up). The deferred lighting applies it
+// (AERIAL_LUT): 2 trilinear fetches per pixel instead of a per-pixel march. uMaxDist reaches the far
+// side of the top sphere, so clamping is exact.
 #include "lib/atmosphere.glsl"
 #include "lib/slots.glsl"
 #include "lib/view_uniforms.glsl"
@@ -39,20 +39,9 @@ void main() {
     float a = clamp(prev, t0, t1), b = clamp(d, t0, t1);
     float dt = b - a;
     if (dt > 0.0) {
-      vec3 q = ro + rd * (a + 0.5 * dt);
-      float r = length(q);
-      vec3 up = q / r;
-      Medium m = sampleMedium(r - bottomRadius());
-      vec3 stepT = exp(-m.extinction * dt);
-      float sunZenithCos = dot(sunDir, up);
-      vec3 toSun = transmittanceToTop(r, sunZenithCos);
-      float shadow = raySphereNearest(q + up * kPlanetEps, sunDir, bottomRadius()) > 0.0 ? 0.0 : 1.0;
-      vec3 scattering = m.rayleighScattering + m.mieScattering;
-      vec3 phaseScat = m.rayleighScattering * phaseR + m.mieScattering * phaseM;
-      vec3 S = aSun.rgb * (shadow * toSun * phaseScat + multiScattering(r, sunZenithCos) * scattering);
-      vec3 ext = max(m.extinction, vec3(1e-7));
-      L += T * (S - S * stepT) / ext;
-      T *= stepT;
+      ScatterStep st = scatterStep(ro + rd * (a + 0.5 * dt), dt, sunDir, aSun.rgb, phaseR, phaseM, true);
+      L += T * (st.source - st.source * st.transmittance) / st.extinction;
+      T *= st.transmittance;
     }
     prev = d;
     imageStore(uInScatter, ivec3(p, k), vec4(L, 1.0));

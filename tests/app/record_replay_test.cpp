@@ -2,6 +2,7 @@
 // and image; recordings from another grid warn, truncated ones are refused with file:line; unwritable
 // outputs fail at start; F6 start/stop; --screenshot-every + contact_sheet; --timedemo; --hud-profiler.
 #include "app/image_io.h"
+#include "common/game_run.h"
 #include "common/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -17,24 +18,13 @@ using nlohmann::json;
 
 namespace {
 fs::path out(const std::string& name) {
-  auto p = tt::outputDir() / "record";
-  fs::create_directories(p);
-  return p / name;
+  return tt::outputFile("record", name);
 }
 std::string bin() {
   return tt::terranautBinary();
 }
 std::string sessionScript() {
-  return (tt::sourceDir() / "tests/data/scripts/record_session.txt").string();
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-json readJson(const fs::path& p) {
-  return json::parse(slurp(p));
+  return tt::scriptPath("record_session.txt");
 }
 // Small and cheap: the image equality is what matters, not the picture.
 const std::string kCommon = " --size 128x72 --nohud --noclouds ";
@@ -64,11 +54,11 @@ TEST(RecordReplay, ScriptedWindowSessionReplaysHeadlessToTheSameStateAndImage) {
                            &log),
             0)
       << log;
-  const json win = readJson(winState);
+  const json win = tt::readJson(winState);
   ASSERT_EQ(win["backend"], "glfw") << "the session must come from the window path";
   EXPECT_EQ(win["gl_debug_errors"], 0);
   EXPECT_GT(win["march_count"].get<int>(), 5) << "the session sculpts";
-  const std::string text = slurp(rec);
+  const std::string text = tt::readFile(rec);
   EXPECT_EQ(text.rfind("# terranaut recording 1\n", 0), 0u) << text.substr(0, 200);
   for (const char* field :
        {"# build: ", "# seed: 1", "# grid: 64", "# quality: low", "# size: 128x72", "# backend: glfw"})
@@ -88,7 +78,7 @@ TEST(RecordReplay, ScriptedWindowSessionReplaysHeadlessToTheSameStateAndImage) {
         << log;
     EXPECT_NE(log.find("replay matches the recording"), std::string::npos) << log;
     EXPECT_EQ(log.find("warning"), std::string::npos) << log;
-    const json replay = readJson(st);
+    const json replay = tt::readJson(st);
     EXPECT_EQ(replay["frames"], 72);
     EXPECT_EQ(replay["gl_debug_errors"], 0);
     expectSameState(win, replay);
@@ -112,7 +102,7 @@ TEST(RecordReplay, HeadlessRecordingReplaysAndOtherGridWarns) {
             0)
       << log;
   EXPECT_NE(log.find("replay matches the recording"), std::string::npos) << log;
-  expectSameState(readJson(a), readJson(b));
+  expectSameState(tt::readJson(a), tt::readJson(b));
   // Another grid: replays, one warning naming the difference, and the hash check says it diverged.
   ASSERT_EQ(tt::runCommand(
                 bin() + " --headless --backend egl --grid 40" + kCommon + "--script " + rec.string(), &log),
@@ -132,7 +122,7 @@ TEST(RecordReplay, TruncatedRecordingIsRefusedWithFileAndLine) {
                            &log),
             0)
       << log;
-  const std::string text = slurp(rec);
+  const std::string text = tt::readFile(rec);
   const std::size_t endLine = text.rfind("# end:");
   ASSERT_NE(endLine, std::string::npos);
   std::ofstream(cut, std::ios::binary) << text.substr(0, endLine); // cut just before the end line
@@ -175,7 +165,7 @@ TEST(RecordReplay, F6StopsAndStartsRecordings) {
                            &log),
             0)
       << log;
-  const std::string first = slurp(dir / "s.txt"), second = slurp(dir / "s-2.txt");
+  const std::string first = tt::readFile(dir / "s.txt"), second = tt::readFile(dir / "s-2.txt");
   EXPECT_NE(first.find("# end: frames 10 events 1 "), std::string::npos) << first; // F6 at 10 stopped it
   EXPECT_NE(second.find("# rec_from: 20"), std::string::npos) << second; // F6 at 20 started the next
   EXPECT_NE(second.find("# end: frames 30 events 1 "), std::string::npos) << second;
@@ -220,7 +210,8 @@ TEST(RecordReplay, TimedemoPrintsASummaryLineAndJson) {
                            &log),
             0)
       << log;
-  std::istringstream lines(slurp(stdoutFile)); // stdout and stderr: find the summary, the JSON follows it
+  std::istringstream lines(
+      tt::readFile(stdoutFile)); // stdout and stderr: find the summary, the JSON follows it
   std::string summary, js;
   while (std::getline(lines, summary) && summary.rfind("timedemo:", 0) != 0) {
   }

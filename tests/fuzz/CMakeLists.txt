@@ -2,7 +2,7 @@
 # tools/fuzz.sh). Each tests/fuzz/<name>_fuzz.cpp becomes fuzz_<name>, linked against the parsers it
 # needs, built with -fsanitize=fuzzer,address,undefined. ctest runs each for FUZZ_SECONDS_<name>
 # seconds over its seeds (tests/fuzz/corpus/<name>/ holds seeds and every crash found, as regression
-# files, plus the seed dirs in FUZZ_SEEDS_<name>); tools/fuzz.sh --seconds N runs them long.
+# files, plus the seed dirs seeds.txt lists for <name>); tools/fuzz.sh --seconds N runs them long.
 #
 # To add a harness: write <name>_fuzz.cpp, create corpus/<name>/ (at least one seed), optionally
 # dict/<name>.dict, and add the sources it needs to FUZZ_CORE_SOURCES.
@@ -10,7 +10,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TERRANAUT_FUZZ needs clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 ...")
 endif()
 enable_testing()
-set(FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 # CPU-only parsers the harnesses exercise (no GL). tinygltf is compiled from its header here so
 # that libFuzzer sees its coverage and ASan checks it (the game links Debian's libtinygltf.so).
@@ -29,17 +28,24 @@ set(FUZZ_CORE_SOURCES
 add_library(fuzz_core STATIC ${FUZZ_CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL GLFW_INCLUDE_NONE)
-target_compile_options(fuzz_core PUBLIC ${FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link -Wall -Wextra)
-target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
+terranaut_sanitize(fuzz_core PUBLIC) # cmake/sanitizers.cmake
+target_compile_options(fuzz_core PUBLIC -g PRIVATE -fsanitize=fuzzer-no-link -Wall -Wextra)
 target_link_libraries(fuzz_core PUBLIC glm::glm PkgConfig::STB PkgConfig::ZSTD PkgConfig::XXHASH)
 
-# Seconds each harness fuzzes in ctest (about 60 s in all) and extra read-only seed directories.
+# Seconds each harness fuzzes in ctest (about 60 s in all).
 set(FUZZ_SECONDS_gltf 30)
 set(FUZZ_SECONDS_input_script 15)
 set(FUZZ_SECONDS_options 15)
 set(FUZZ_SECONDS_save_file 10)
-set(FUZZ_SEEDS_gltf ${CMAKE_SOURCE_DIR}/tests/data/gltf ${CMAKE_SOURCE_DIR}/tests/data/gltf_broken)
-set(FUZZ_SEEDS_input_script ${CMAKE_SOURCE_DIR}/assets/scripts ${CMAKE_SOURCE_DIR}/tests/data/scripts)
+# The seed folders come from seeds.txt (the one list, shared with tools/fuzz.sh and tools/gpu/fuzz-many.sh).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds.txt seed_lines REGEX "^[A-Za-z0-9_]+ ")
+foreach(line ${seed_lines})
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words name)
+  list(TRANSFORM words PREPEND ${CMAKE_SOURCE_DIR}/)
+  set(FUZZ_SEEDS_${name} ${words})
+endforeach()
 
 file(GLOB HARNESSES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(src ${HARNESSES})

@@ -1,6 +1,7 @@
 // End-to-end game checks through the terranaut binary: headless scripts, --dump-state, --trace,
 // screenshots and exports (issue 6 item 7, issue 3 items 3 and 5).
 #include "app/image_io.h"
+#include "common/game_run.h"
 #include "common/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace fs = std::filesystem;
 namespace tt = terranaut::testing;
@@ -16,33 +16,10 @@ using nlohmann::json;
 
 namespace {
 fs::path out(const std::string& name) {
-  auto p = tt::outputDir() / "e2e";
-  fs::create_directories(p);
-  return p / name;
-}
-std::string script(const std::string& name) {
-  return (tt::sourceDir() / "tests/data/scripts" / name).string();
+  return tt::outputFile("e2e", name);
 }
 json runGame(const std::string& name, const std::string& args, int expectedExit = 0) {
-  const auto state = out(name + ".json");
-  fs::remove(state);
-  std::string log;
-  const int rc = tt::runCommand(tt::terranautBinary() + " --headless --backend egl --size 96x54 " + args +
-                                    " --dump-state " + state.string(),
-                                &log);
-  EXPECT_EQ(rc, expectedExit) << log;
-  if (rc != 0)
-    return {};
-  std::ifstream f(state);
-  return json::parse(f);
-}
-std::vector<json> readTrace(const fs::path& p) {
-  std::vector<json> v;
-  std::ifstream f(p);
-  std::string line;
-  while (std::getline(f, line))
-    v.push_back(json::parse(line));
-  return v;
+  return tt::runGame("--size 96x54 " + args, out(name + ".json"), expectedExit);
 }
 float radius(const json& a) {
   const auto& p = a["position"];
@@ -59,8 +36,8 @@ TEST(GameE2E, CleanFramesDoNotMarch) {
 }
 
 TEST(GameE2E, CarveMakesAHoleTheRaycastSees) {
-  json before = runGame("carve_before", "--frames 4 --script " + script("carve.txt"));
-  json after = runGame("carve_after", "--frames 75 --script " + script("carve.txt"));
+  json before = runGame("carve_before", "--frames 4 --script " + tt::scriptPath("carve.txt"));
+  json after = runGame("carve_after", "--frames 75 --script " + tt::scriptPath("carve.txt"));
   ASSERT_TRUE(before["brush"]["hit_valid"].get<bool>());
   ASSERT_TRUE(after["brush"]["hit_valid"].get<bool>());
   EXPECT_GT(after["brush"]["hit_distance"].get<float>(), before["brush"]["hit_distance"].get<float>() + 0.5f);
@@ -73,8 +50,9 @@ TEST(GameE2E, CarveMakesAHoleTheRaycastSees) {
 
 TEST(GameE2E, JumpLeavesAndReturnsToTheGround) {
   const auto trace = out("jump.jsonl");
-  json s = runGame("jump", "--frames 90 --script " + script("jump.txt") + " --trace " + trace.string());
-  auto frames = readTrace(trace);
+  json s =
+      runGame("jump", "--frames 90 --script " + tt::scriptPath("jump.txt") + " --trace " + trace.string());
+  auto frames = tt::readJsonLines(trace);
   ASSERT_EQ(frames.size(), 90u);
   const float r0 = radius(frames[0]["astronaut"]);
   bool left = false;
@@ -91,7 +69,7 @@ TEST(GameE2E, JumpLeavesAndReturnsToTheGround) {
 }
 
 TEST(GameE2E, KeysToggleExposureGrowBrushAndRegenerate) {
-  json s = runGame("toggles", "--frames 16 --script " + script("toggles.txt"));
+  json s = runGame("toggles", "--frames 16 --script " + tt::scriptPath("toggles.txt"));
   EXPECT_EQ(s["exposure"]["mode"], "fixed");
   EXPECT_FLOAT_EQ(s["brush"]["radius"].get<float>(), 4.0f);
   EXPECT_EQ(s["seed"], 2); // R: seed + 1
@@ -147,8 +125,8 @@ TEST(GameE2E, GridOutOfRangeIsAUsageError) {
 
 TEST(GameE2E, SameScriptSameImage) {
   const auto a = out("det_a.png"), b = out("det_b.png");
-  runGame("det_a", "--frames 30 --script " + script("carve.txt") + " --screenshot " + a.string());
-  runGame("det_b", "--frames 30 --script " + script("carve.txt") + " --screenshot " + b.string());
+  runGame("det_a", "--frames 30 --script " + tt::scriptPath("carve.txt") + " --screenshot " + a.string());
+  runGame("det_b", "--frames 30 --script " + tt::scriptPath("carve.txt") + " --screenshot " + b.string());
   auto ia = terranaut::app::readPng(a), ib = terranaut::app::readPng(b);
   ASSERT_TRUE(ia && ib);
   EXPECT_EQ(ia->rgba, ib->rgba);
@@ -158,10 +136,7 @@ TEST(GameE2E, DumpGraphWritesTheCompiledFrame) {
   const auto dot = out("frame.dot");
   fs::remove(dot);
   runGame("graph", "--frames 2 --dump-graph " + dot.string());
-  std::ifstream f(dot);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string g = ss.str();
+  const std::string g = tt::readFile(dot);
   EXPECT_EQ(g.rfind("digraph", 0), 0u) << g.substr(0, 80);
   for (const char* pass : {"GBuffer", "Shadow.cascade0", "DeferredLighting", "Exposure.histogram", "Sky",
                            "Composite", "Astronaut.skin"})

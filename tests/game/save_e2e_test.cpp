@@ -1,6 +1,7 @@
 // Saves, undo/redo and brush keys end to end through the terranaut binary: scripted F5 / F9 / Ctrl+Z /
 // Ctrl+Y / 1-4, --save / --load round trip, --load refusals (one line naming the file, exit 3, no outputs),
 // and the autosave on a clean exit into $XDG_DATA_HOME/terranaut.
+#include "common/game_run.h"
 #include "common/test_paths.h"
 #include "game/save_file.h"
 
@@ -21,46 +22,22 @@ fs::path dir(const std::string& name) {
   fs::create_directories(p);
   return p;
 }
-std::string script(const std::string& name) {
-  return (tt::sourceDir() / "tests/data/scripts" / name).string();
-}
 // Runs the game headless with XDG_DATA_HOME inside the test folder; returns the dump-state.
 json run(const fs::path& d, const std::string& args, int expectExit = 0, std::string* log = nullptr) {
-  const fs::path state = d / "state.json";
-  fs::remove(state);
-  std::string out;
-  const int rc = tt::runCommand("XDG_DATA_HOME=" + (d / "xdg").string() + " " + tt::terranautBinary() +
-                                    " --headless --backend egl --size 64x36 --noclouds " + args +
-                                    " --dump-state " + state.string(),
-                                &out);
-  if (log)
-    *log = out;
-  EXPECT_EQ(rc, expectExit) << out;
-  if (rc != 0)
-    return {};
-  std::ifstream f(state);
-  return json::parse(f);
+  return tt::runGame("--size 64x36 --noclouds " + args, d / "state.json", expectExit, log,
+                     "XDG_DATA_HOME=" + (d / "xdg").string());
 }
 std::string densityHash(const json& s) {
   return s["density"]["xxh64"].get<std::string>();
-}
-// The --trace lines: frame f's state after its simulation step.
-std::vector<json> trace(const fs::path& p) {
-  std::vector<json> v;
-  std::ifstream f(p);
-  std::string line;
-  while (std::getline(f, line))
-    v.push_back(json::parse(line));
-  return v;
 }
 } // namespace
 
 TEST(SaveE2E, QuickSaveUndoRedoQuickLoad) {
   const fs::path d = dir("quick");
-  const json last =
-      run(d, "--frames 62 --script " + script("save_undo.txt") + " --trace " + (d / "t.jsonl").string());
+  const json last = run(d, "--frames 62 --script " + tt::scriptPath("save_undo.txt") + " --trace " +
+                               (d / "t.jsonl").string());
   ASSERT_FALSE(last.is_null());
-  const auto t = trace(d / "t.jsonl");
+  const auto t = tt::readJsonLines(d / "t.jsonl");
   ASSERT_EQ(t.size(), 62u);
   const json& clean = t[1];
   const json& first = t[24];  // stroke 1 done, F5 pressed at 24
@@ -90,7 +67,7 @@ TEST(SaveE2E, QuickSaveUndoRedoQuickLoad) {
 TEST(SaveE2E, SaveFlagThenLoadFlagRestoresTheGame) {
   const fs::path d = dir("flags");
   const std::string file = (d / "a.tnsave").string();
-  const json saved = run(d, "--frames 45 --script " + script("save_undo.txt") + " --save " + file);
+  const json saved = run(d, "--frames 45 --script " + tt::scriptPath("save_undo.txt") + " --save " + file);
   ASSERT_FALSE(saved.is_null());
   EXPECT_EQ(saved["save"]["last_save_path"], file);
   const json loaded = run(d, "--frames 1 --seed 99 --load " + file);
@@ -125,10 +102,10 @@ TEST(SaveE2E, BadLoadFilesExitThreeWithOneLineAndNoOutputs) {
 
 TEST(SaveE2E, BrushKeysSelectKindsAndAutosaveRunsOnExit) {
   const fs::path d = dir("brushes");
-  const json all = run(d, "--frames 52 --autosave on --script " + script("brush_keys.txt") + " --trace " +
-                              (d / "t.jsonl").string());
+  const json all = run(d, "--frames 52 --autosave on --script " + tt::scriptPath("brush_keys.txt") +
+                              " --trace " + (d / "t.jsonl").string());
   ASSERT_FALSE(all.is_null());
-  const auto t = trace(d / "t.jsonl");
+  const auto t = tt::readJsonLines(d / "t.jsonl");
   ASSERT_EQ(t.size(), 52u);
   const json& stamped = t[8];
   EXPECT_EQ(stamped["brush"]["kind"], "stamp");

@@ -15,7 +15,7 @@ for s in tools/gpu/bench.sh tools/gpu/smoke-table.sh tools/gpu/*-bench.sh tools/
   if [[ $name == bench ]]; then
     OUT="$work/$name" timeout 180 "$s" "$src" 1920x1080 3840x2160 2>&1 | tee "$work/$name/console.txt"
   elif [[ $name == profiler-cost ]]; then # takes a binary, not the source dir
-    printf '#!/bin/sh\nexec "%s/.gpu/run" terranaut "$@"\n' "$PWD" > "$work/tn" && chmod +x "$work/tn"
+    tools/gpu/wrap.sh terranaut "$work/tn"
     timeout 180 "$s" --bin "$work/tn" --shader-dir "$src/glsl" --size 1920x1080 2>&1 | tee "$work/$name/console.txt"
   else
     OUT="$work/$name" timeout 180 "$s" "$src" 2>&1 | tee "$work/$name/console.txt"

@@ -3,8 +3,8 @@
 #   tools/gpu/fuzz-many.sh SECONDS PROCS RUNNER HARNESS...
 # runs PROCS independent libFuzzer processes of each HARNESS (fuzz_<name>, run through RUNNER, e.g.
 # .gpu/run) for SECONDS, each with its own -seed and scratch corpus, over the committed seeds
-# (tests/fuzz/corpus/<name> plus the seed folders tools/fuzz.sh uses), then prints per harness the
-# executions summed over its processes and any crash. Crashes land in $OUT/fuzz/artifacts/.
+# (tests/fuzz/corpus/<name> plus the folders tests/fuzz/seeds.txt lists for it), then prints per
+# harness the executions summed over its processes and any crash. Crashes land in $OUT/fuzz/artifacts/.
 # FUZZ_MAX_LEN=N caps input length (-max_len) for more executions per second (the Khronos seeds are
 # up to 240 KB; the broken corpus is small).
 set -u
@@ -16,13 +16,12 @@ scratch=$(mktemp -d)
 pids=()
 for n in "$@"; do
   seeds=(tests/fuzz/corpus/"$n")
-  case $n in
-  gltf) seeds+=(tests/data/gltf tests/data/gltf_broken) ;;
-  input_script) seeds+=(assets/scripts tests/data/scripts) ;;
-  esac
+  while read -r harness dirs; do # the extra seed folders (tests/fuzz/seeds.txt)
+    if [[ $harness == "$n" ]]; then for d in $dirs; do seeds+=("$d"); done; fi
+  done <tests/fuzz/seeds.txt
   dict=()
   [[ -n ${FUZZ_MAX_LEN:-} ]] && dict+=(-max_len="$FUZZ_MAX_LEN")
-  [[ -f tests/fuzz/dict/$n.dict ]] && dict=(-dict=tests/fuzz/dict/$n.dict)
+  [[ -f tests/fuzz/dict/$n.dict ]] && dict+=(-dict=tests/fuzz/dict/$n.dict)
   for ((p = 0; p < procs; ++p)); do
     mkdir -p "$scratch/$n-$p"
     ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

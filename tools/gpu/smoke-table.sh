@@ -5,7 +5,7 @@
 set -u
 src=${1:?usage: tools/gpu/smoke-table.sh SOURCE_DIR}
 [[ -e $src ]] || { mkdir -p "$(dirname "$src")" && ln -s "$PWD" "$src"; }
-printf '#!/bin/sh\nexec "%s/.gpu/run" terranaut "$@"\n' "$PWD" >/tmp/tn-smoke && chmod +x /tmp/tn-smoke
-printf '#!/bin/sh\nexec "%s/.gpu/run" imgdiff "$@"\n' "$PWD" >/tmp/tn-imgdiff && chmod +x /tmp/tn-imgdiff
+tools/gpu/wrap.sh terranaut /tmp/tn-smoke
+tools/gpu/wrap.sh imgdiff /tmp/tn-imgdiff
 tools/smoke-scenes --backends egl --bin /tmp/tn-smoke --imgdiff /tmp/tn-imgdiff --shader-dir "$src/glsl" \
   --out "${OUT:-/tmp}/smoke"
