@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The game's scripted end-to-end sessions under AddressSanitizer + UndefinedBehaviorSanitizer +
-# LeakSanitizer (issue 17): builds the game and the soak test in build-asan/ (-DTERRANAUT_SANITIZE=ON,
-# -O1), then runs each session below at a tiny size and fails on any sanitizer report, a leak, or an
-# exit code other than the one expected. Last, the soak test (tests/app/soak_test.cpp) under LSan.
+# LeakSanitizer (issue 17): builds the game, the soak test and the glTF corpus driver in build-asan/
+# (-DTERRANAUT_SANITIZE=ON, -O1), then runs each session below at a tiny size and fails on any
+# sanitizer report, a leak, or an exit code other than the one expected. Then the glTF loader over the
+# broken-file corpus (tests/astronaut/corpus/) and, last, the soak test (tests/app/soak_test.cpp) under LSan.
 #   tools/sanitized-e2e.sh                 what CI runs (tools/test.sh), a few minutes
 #   SOAK_FRAMES=10000 tools/sanitized-e2e.sh   the long soak under LSan (README: Reliability)
 # Leaks inside the GL driver (Mesa's compiler caches live until exit) are suppressed by library name
@@ -13,7 +14,7 @@ build=${ASAN_BUILD:-$root/build-asan}
 size=96x54
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTERRANAUT_SANITIZE=ON -DTERRANAUT_WERROR=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target terranaut soak_sanitized
+cmake --build "$build" -j"$(nproc)" --target terranaut soak_sanitized gltf_corpus_sanitized
 
 bin=$build/terranaut
 out=$build/sanitized-e2e
@@ -86,6 +87,9 @@ run bad_script 3 "${common[@]}" --backend egl --script "$out/bad_script.txt"
 run bad_model 3 --headless --size "$size" --backend egl --frames 2 --view-model tests/data/gltf_broken/accessor_out_of_range.gltf
 run bad_flags 2 --size 0x0
 
+# The glTF loader over the broken-file corpus (a clean error for each) and the good models.
+check gltf_corpus 0 "$build/tests/gltf_corpus_sanitized" tests/data/gltf_broken "$root"/tests/data/gltf/*.gltf \
+  assets/astronaut.glb
 # The soak under LSan: live GL objects back to baseline, no GL error, no leak at exit.
 check soak 0 env TERRANAUT_SOAK_FRAMES="${SOAK_FRAMES:-900}" TERRANAUT_BIN="$bin" "$build/tests/soak_sanitized" \
   --gtest_filter='Soak.*'
