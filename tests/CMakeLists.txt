@@ -73,7 +73,9 @@ set_tests_properties(playtest_check_fails PROPERTIES TIMEOUT 120 LABELS game
 add_test(NAME smoke_scenes_egl
          COMMAND ${CMAKE_SOURCE_DIR}/tools/smoke-scenes --backends egl --bin $<TARGET_FILE:terranaut>
                  --imgdiff $<TARGET_FILE:imgdiff>)
-set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools)
+# COST: the longest test (~50 s) starts first, so ctest -j on a clean build (no timing data yet, CI)
+# does not leave it running alone at the end.
+set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools COST 50)
 
 # Binding slots are named (glsl/lib/slots.glsl + src/passes/slots.h): no literal unit in src/passes/
 # or a pass shader; the fixture proves the check can fail.
