@@ -83,3 +83,14 @@ add_test(NAME check_slots_finds_literals
 set_tests_properties(check_slots PROPERTIES LABELS passes)
 set_tests_properties(check_slots_finds_literals PROPERTIES LABELS passes
   PASS_REGULAR_EXPRESSION "literal_unit.cpp:[0-9]+:.*literal.comp.glsl:2:")
+
+# glMemoryBarrier outside src/render_graph/ only with a `barrier-outside-graph:` reason; the fixture
+# (a commented call, an uncommented one, a mention in a comment, a src/render_graph/ call) proves
+# the check fails on exactly the uncommented call.
+add_test(NAME check_barriers COMMAND ${CMAKE_SOURCE_DIR}/tools/check-barriers.sh)
+add_test(NAME check_barriers_finds_uncommented
+         COMMAND ${CMAKE_SOURCE_DIR}/tools/check-barriers.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/check_barriers)
+set_tests_properties(check_barriers PROPERTIES LABELS passes)
+set_tests_properties(check_barriers_finds_uncommented PROPERTIES LABELS passes
+  PASS_REGULAR_EXPRESSION "uncommented_barrier.cpp:8:"
+  FAIL_REGULAR_EXPRESSION "uncommented_barrier.cpp:5:|render_graph/backend.cpp")

@@ -11,16 +11,19 @@
 #include "lib/view_uniforms.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform image2D uHdr;
-uniform vec4 uSphere;                         // xyz centre, w radius
-uniform vec3 uColor;
-uniform float uAlpha;
-uniform int uShape;        // 0 sphere, 1 cube, 2 cylinder (half size uShapeHalf, axes uShapeFrame)
-uniform mat3 uShapeFrame;  // columns: right, up, forward (orthonormal)
-uniform float uShapeHalf;
-uniform int uPlaneOn;      // 1: draw the flatten plane
-uniform vec4 uPlane;       // xyz unit normal (into air), w = dot(normal, point on the plane)
-uniform vec3 uPlaneColor;
-uniform ivec2 uOrigin;     // the dispatch covers the shape's screen rectangle from here (gizmo_pass.cpp)
+// Mirror: passes::BrushGizmoParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform BrushGizmoParams {
+  vec4 uSphere;      // xyz centre, w radius
+  vec3 uColor;
+  float uAlpha;
+  mat3 uShapeFrame;  // columns: right, up, forward (orthonormal)
+  int uShape;        // 0 sphere, 1 cube, 2 cylinder (half size uShapeHalf, axes uShapeFrame)
+  float uShapeHalf;
+  int uPlaneOn;      // 1: draw the flatten plane
+  vec4 uPlane;       // xyz unit normal (into air), w = dot(normal, point on the plane)
+  vec3 uPlaneColor;
+  ivec2 uOrigin;     // the dispatch covers the shape's screen rectangle from here (gizmo_pass.cpp)
+};
 
 const float kFar = 3.4e38;
 

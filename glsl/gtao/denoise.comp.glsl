@@ -5,7 +5,7 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = GTAO_HALF_UNIT) uniform sampler2D uRaw; // r = visibility, g = view distance (0 = sky)
 layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
-uniform float uDepthTolerance; // relative view-distance difference that gets zero weight
+#include "gtao/filter_params.glsl"
 
 void main() {
   ivec2 q = ivec2(gl_GlobalInvocationID.xy);

@@ -9,14 +9,17 @@
 #include "gtao/gtao_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
-uniform int uSlices;
-uniform int uSteps;           // per side
-uniform float uRadius;        // world units
-uniform float uFalloffMul;    // weight = saturate(dist * mul + add): 1 inside, 0 at the radius
-uniform float uFalloffAdd;
-uniform float uMaxRadiusPx;   // full-res pixels
-uniform float uPower;
-uniform int uFrameNoise;      // added to the noise index (0 for a static pattern)
+// Mirror: passes::GtaoHorizonParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform GtaoHorizonParams {
+  int uSlices;
+  int uSteps;         // per side
+  float uRadius;      // world units
+  float uFalloffMul;  // weight = saturate(dist * mul + add): 1 inside, 0 at the radius
+  float uFalloffAdd;
+  float uMaxRadiusPx; // full-res pixels
+  float uPower;
+  int uFrameNoise;    // added to the noise index (0 for a static pattern)
+};
 
 const float kPi = 3.14159265;
 const float kHalfPi = 1.5707963;

@@ -8,7 +8,7 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = GTAO_HALF_UNIT) uniform sampler2D uHalf; // r = visibility, g = view distance of texel 2q
 layout(binding = OUT_IMAGE, r8) uniform writeonly image2D uOut;
-uniform float uDepthTolerance;
+#include "gtao/filter_params.glsl"
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);

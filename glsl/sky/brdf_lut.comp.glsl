@@ -3,10 +3,10 @@
 // height-uncorrelated G with k = alpha / 2 for IBL.
 #include "lib/compute.glsl"
 #include "lib/slots.glsl"
+#include "sky/bake_params.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rg16f) uniform writeonly image2D uOut;
-uniform int uSamples;
 
 float gSchlick(float nDotX, float k) { return nDotX / (nDotX * (1.0 - k) + k); }
 

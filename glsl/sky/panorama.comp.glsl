@@ -4,13 +4,11 @@
 // become fireflies in the prefiltered mips). Scaled by the bake exposure.
 #include "lib/compute.glsl"
 #include "lib/slots.glsl"
+#include "sky/bake_params.glsl"
 #include "lib/atmosphere.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOut;
-uniform vec3 uOrigin;
-uniform vec3 uTowardSun;
-uniform float uExposure;
 
 void main() {
   COMPUTE_TEXEL(p, size, uOut);

@@ -3,12 +3,11 @@
 // the mipped equirect panorama with Karis' PDF-based source LOD to keep few samples noise-free.
 // N = V = R (split-sum assumption); roughness 0 is a straight copy.
 #include "lib/slots.glsl"
+#include "sky/bake_params.glsl"
 #include "sky/ibl_common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly imageCube uOut;
 layout(binding = SKY_PANORAMA_UNIT) uniform sampler2D uPanorama;
-uniform float uRoughness;
-uniform int uSamples;
 
 vec3 samplePanorama(vec3 d, float lod) { return textureLod(uPanorama, equirectUv(d), lod).rgb; }
 

@@ -1,14 +1,13 @@
 #version 450 core
 // Sky-view LUT (192x108) for one viewpoint and sun: radiance (rgb) and luminance-weighted view-ray
-// transmittance (a). Viewpoint from the view block (per-frame sky) or from uniforms (IBL bake).
+// transmittance (a). Viewpoint from the view block (per-frame sky) or from SkyBakeParams (IBL bake).
 #include "lib/compute.glsl"
 #include "lib/slots.glsl"
 #include "lib/atmosphere.glsl"
 #ifdef FROM_VIEW_BLOCK
 #include "lib/view_uniforms.glsl"
 #else
-uniform vec3 uOrigin;
-uniform vec3 uTowardSun;
+#include "sky/bake_params.glsl"
 #endif
 #ifndef SKY_VIEW_STEPS
 #define SKY_VIEW_STEPS 24

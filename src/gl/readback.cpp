@@ -6,6 +6,7 @@
 namespace terranaut::gl {
 void hostAccessBarrier() {
   // A stall is fine here: the caller is about to wait for the data anyway.
+  // barrier-outside-graph: synchronous host read-back helper, called outside any frame graph.
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT |
                   GL_SHADER_STORAGE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
 }

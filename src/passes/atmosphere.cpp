@@ -1,6 +1,7 @@
 // Atmosphere implementation: LUT programs, the UBO, and the sky / aerial-perspective graph passes.
 #include "passes/atmosphere.h"
 
+#include "gl/bindings.h"
 #include "gl/debug_output.h"
 #include "passes/render_data.h"
 #include "passes/slots.h"
@@ -90,21 +91,66 @@ void Atmosphere::bindShared(GLuint skyView) const {
   glBindTextureUnit(slots::kSkyViewLut, skyView);
 }
 
+// Immediate form (DynamicSky's bake, tests, benchmarks): the same two passes through a graph of
+// their own, whose closing barrier makes the LUTs visible to whatever samples them next.
 void Atmosphere::updateLutsIfDirty() {
   if (!dirty_)
     return;
-  gl::ScopedDebugGroup group("Atmosphere.luts");
-  bindShared(skyView_.id());
-  transmittanceProg_.use();
-  glBindImageTexture(slots::kOutImage, transmittance_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  transmittanceProg_.dispatchCovering(kTransmittanceW, kTransmittanceH);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  multiScatProg_.use();
-  glBindImageTexture(slots::kOutImage, multiScat_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  multiScatProg_.dispatchCovering(kMultiScatSize, kMultiScatSize);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  dirty_ = false;
-  ++lutBuilds_;
+  if (!immediate_)
+    immediate_ = std::make_unique<rg::ImmediateGraph>();
+  immediate_->run([this](rg::RenderGraph& g) {
+    auto trans = g.importTexture("atmosphere.transmittance", transmittance_.desc(), transmittance_.id());
+    auto ms = g.importTexture("atmosphere.multiScattering", multiScat_.desc(), multiScat_.id());
+    addLutPasses(g, trans, ms, true);
+  });
+}
+
+// Two passes so the graph derives the fetch barrier between them (the multiple-scattering LUT
+// integrates the transmittance LUT). They check dirty_ when they run: DynamicSkyBake, earlier in
+// the frame, may already have built the LUTs through updateLutsIfDirty().
+void Atmosphere::addLutPasses(rg::RenderGraph& g, rg::TextureHandle& trans, rg::TextureHandle& ms,
+                              bool sideEffect) {
+  struct TransData {
+    rg::TextureHandle transmittance;
+  };
+  const auto& t = g.addPass<TransData>(
+      "AtmosphereLuts",
+      [&](rg::PassBuilder& b, TransData& d) {
+        d.transmittance = b.write(trans, rg::Usage::StorageWrite);
+        if (sideEffect)
+          b.sideEffect();
+      },
+      [this](const TransData&, rg::PassResources&) {
+        if (!dirty_)
+          return;
+        bindShared(skyView_.id());
+        transmittanceProg_.use();
+        glBindImageTexture(slots::kOutImage, transmittance_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        transmittanceProg_.dispatchCovering(kTransmittanceW, kTransmittanceH);
+      });
+  trans = t.transmittance;
+  struct MsData {
+    rg::TextureHandle multiScat;
+  };
+  const auto& m = g.addPass<MsData>(
+      "AtmosphereLuts.multiScattering",
+      [&](rg::PassBuilder& b, MsData& d) {
+        b.read(trans, rg::Usage::Sampled);
+        d.multiScat = b.write(ms, rg::Usage::StorageWrite);
+        if (sideEffect)
+          b.sideEffect();
+      },
+      [this](const MsData&, rg::PassResources&) {
+        if (!dirty_)
+          return;
+        bindShared(skyView_.id());
+        multiScatProg_.use();
+        glBindImageTexture(slots::kOutImage, multiScat_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        multiScatProg_.dispatchCovering(kMultiScatSize, kMultiScatSize);
+        dirty_ = false;
+        ++lutBuilds_;
+      });
+  ms = m.multiScat;
 }
 
 void Atmosphere::dispatchSkyViewFromViewBlock() const {
@@ -117,8 +163,12 @@ void Atmosphere::dispatchSkyViewFromViewBlock() const {
 void Atmosphere::dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towardSun) const {
   bindShared(0);
   skyViewBakeProg_.use();
-  glProgramUniform3fv(skyViewBakeProg_.id(), skyViewBakeProg_.uniform("uOrigin"), 1, &origin.x);
-  glProgramUniform3fv(skyViewBakeProg_.id(), skyViewBakeProg_.uniform("uTowardSun"), 1, &towardSun.x);
+  SkyBakeParams p;
+  p.origin = origin;
+  p.towardSun = towardSun;
+  skyViewBakeParams_.update(p);
+  gl::ScopedBindings bind;
+  bind.uniformBuffer(slots::kPassBlock, skyViewBakeParams_.id());
   glBindImageTexture(slots::kOutImage, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   skyViewBakeProg_.dispatchCovering(kSkyViewW, kSkyViewH);
 }
@@ -143,22 +193,10 @@ void Atmosphere::dispatchAerial(GLuint hdr, GLuint depth, int width, int height)
 
 rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
                                          AtmosphereLutData* lutsOut) {
-  struct LutData {
-    rg::TextureHandle transmittance, multiScat;
-  };
   auto trans = g.importTexture("atmosphere.transmittance", transmittance_.desc(), transmittance_.id());
   auto ms = g.importTexture("atmosphere.multiScattering", multiScat_.desc(), multiScat_.id());
-  if (dirty_) {
-    const auto& luts = g.addPass<LutData>(
-        "AtmosphereLuts",
-        [&](rg::PassBuilder& b, LutData& d) {
-          d.transmittance = b.write(trans, rg::Usage::StorageWrite);
-          d.multiScat = b.write(ms, rg::Usage::StorageWrite);
-        },
-        [this](const LutData&, rg::PassResources&) { updateLutsIfDirty(); });
-    trans = luts.transmittance;
-    ms = luts.multiScat;
-  }
+  if (dirty_)
+    addLutPasses(g, trans, ms, false);
 
   struct ViewData {
     rg::TextureHandle skyView;

@@ -7,14 +7,19 @@
 // GL objects: create and use on the thread that owns the context.
 #pragma once
 
+#include "gl/bindings.h"
 #include "gl/buffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "passes/sky_model.h"
+#include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
 
 #include <glm/glm.hpp>
+
+#include <memory>
 
 namespace terranaut::passes {
 
@@ -67,7 +72,7 @@ public:
                                                        render_graph::TextureHandle depth);
 
   // Immediate GL (no graph), for DynamicSky and tests. Callers issue their own barriers except where noted.
-  void updateLutsIfDirty();                  // includes the barrier before LUT sampling
+  void updateLutsIfDirty();                  // through a graph of its own, which ends with the barrier
   void dispatchSkyViewFromViewBlock() const; // into skyViewLut(), view block at binding 0
   void dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towardSun) const; // 192x108 RGBA16F
   void dispatchSky(GLuint hdr, GLuint depth, int width, int height) const;
@@ -85,6 +90,12 @@ public:
 
 private:
   void dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height) const;
+  // "AtmosphereLuts" (transmittance) + "AtmosphereLuts.multiScattering"; renames trans and ms.
+  void addLutPasses(render_graph::RenderGraph& g, render_graph::TextureHandle& trans,
+                    render_graph::TextureHandle& ms, bool sideEffect);
+  mutable gl::UniformBlock<SkyBakeParams> skyViewBakeParams_{
+      "atmosphere.skyViewBakeParams"};                      // dispatchSkyView
+  std::unique_ptr<render_graph::ImmediateGraph> immediate_; // updateLutsIfDirty's graph, made on first use
   AtmosphereSettings settings_;
   AtmosphereQuality quality_;
   gl::Program transmittanceProg_, multiScatProg_, skyViewProg_, skyViewBakeProg_, skyProg_, aerialProg_;

@@ -1,17 +1,24 @@
-// Bloom: the chain as three graph passes (downsample, upsample, mix); the per-level dispatches inside
-// a pass are ordered with explicit texture-fetch barriers since they touch levels of one texture.
+// Bloom: the chain as one graph pass per mip level (downsample 0..n-1, upsample n-2..0) and the mix.
+// Each pass declares the levels it samples and the level it stores (rg::Subresource::mip), so the
+// graph derives the texture-fetch barrier between levels like any other; this file issues none.
 #include "passes/bloom.h"
 
 #include "gl/bindings.h"
 #include "passes/slots.h"
 
 #include <algorithm>
+#include <string>
 
 namespace terranaut::passes {
 
 namespace {
 glm::ivec2 levelSize(glm::ivec2 half, int level) {
   return glm::max(half >> level, glm::ivec2(1));
+}
+// Level 0 keeps the chain's plain name ("Bloom.downsample", "Bloom.upsample"); level n adds ".mipN".
+std::string levelPassName(const char* chain, int level) {
+  std::string name = std::string("Bloom.") + chain;
+  return level == 0 ? name : name + ".mip" + std::to_string(level);
 }
 } // namespace
 
@@ -33,69 +40,79 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
   const int levels = levelCount(size, settings_.maxLevels);
   const glm::ivec2 half = glm::max(size / 2, glm::ivec2(1));
   const BloomSettings s = settings_;
+  // One block per level: the per-level LODs never change, so steady frames upload nothing.
+  while (static_cast<int>(downParams_.size()) < levels)
+    downParams_.emplace_back("bloom.downParams");
+  while (static_cast<int>(upParams_.size()) < levels)
+    upParams_.emplace_back("bloom.upParams");
 
+  // down[0] = filter(hdr), down[n] = filter(down[n - 1]): each level samples only the one before.
+  rg::TextureHandle down =
+      graph.createTexture("bloom.down", {GL_TEXTURE_2D, GL_RGBA16F, half.x, half.y, 1, levels});
   struct DownData {
-    rg::TextureHandle hdr, down;
+    rg::TextureHandle src, down;
   };
-  const DownData& dn = graph.addPass<DownData>(
-      "Bloom.downsample",
-      [&](rg::PassBuilder& b, DownData& d) {
-        d.hdr = b.read(hdr, rg::Usage::Sampled);
-        d.down = b.write(b.create("bloom.down", {GL_TEXTURE_2D, GL_RGBA16F, half.x, half.y, 1, levels}),
-                         rg::Usage::StorageWrite);
-      },
-      [this, levels, half, s](const DownData& d, rg::PassResources& res) {
-        down_.use();
-        gl::ScopedBindings bind;
-        for (int level = 0; level < levels; ++level) {
-          if (level > 0)
-            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-          bind.texture(slots::kBloomSource, res.texture(level == 0 ? d.hdr : d.down), sampler_.id());
+  for (int level = 0; level < levels; ++level) {
+    const DownData& dn = graph.addPass<DownData>(
+        levelPassName("downsample", level),
+        [&](rg::PassBuilder& b, DownData& d) {
+          d.src = level == 0 ? b.read(hdr, rg::Usage::Sampled)
+                             : b.read(down, rg::Usage::Sampled, rg::Subresource::mip(level - 1));
+          d.down = b.write(down, rg::Usage::StorageWrite, rg::Subresource::mip(level));
+        },
+        [this, level, half, s](const DownData& d, rg::PassResources& res) {
           BloomDownParams p;
           p.srcLod = level == 0 ? 0.0f : static_cast<float>(level - 1);
           p.karis = level == 0 && s.karis ? 1 : 0;
-          downParams_.update(p);
-          bind.uniformBuffer(slots::kPassBlock, downParams_.id());
+          downParams_[static_cast<std::size_t>(level)].update(p);
+          down_.use();
+          gl::ScopedBindings bind;
+          bind.texture(slots::kBloomSource, res.texture(d.src), sampler_.id());
+          bind.uniformBuffer(slots::kPassBlock, downParams_[static_cast<std::size_t>(level)].id());
           bind.image(slots::kOutImage, res.texture(d.down), GL_WRITE_ONLY, GL_RGBA16F, level);
           const glm::ivec2 ls = levelSize(half, level);
           down_.dispatchCovering(ls.x, ls.y);
-        }
-      });
+        });
+    down = dn.down;
+  }
 
-  // up[i] = down[i] + tent(up[i + 1]), up[levels - 1] = down[levels - 1]: the finest level sums them all.
-  rg::TextureHandle accumulated = dn.down;
+  // up[i] = down[i] + tent(up[i + 1]), up[levels - 2] = down[levels - 2] + tent(down[levels - 1]):
+  // the finest level ends up holding the sum of them all.
+  rg::TextureHandle accumulated = down;
   if (levels > 1) {
+    rg::TextureHandle up =
+        graph.createTexture("bloom.up", {GL_TEXTURE_2D, GL_RGBA16F, half.x, half.y, 1, levels - 1});
     struct UpData {
-      rg::TextureHandle down, up;
+      rg::TextureHandle low, base, up;
     };
-    const UpData& up = graph.addPass<UpData>(
-        "Bloom.upsample",
-        [&](rg::PassBuilder& b, UpData& d) {
-          d.down = b.read(dn.down, rg::Usage::Sampled);
-          d.up = b.write(b.create("bloom.up", {GL_TEXTURE_2D, GL_RGBA16F, half.x, half.y, 1, levels - 1}),
-                         rg::Usage::StorageWrite);
-        },
-        [this, levels, half](const UpData& d, rg::PassResources& res) {
-          up_.use();
-          gl::ScopedBindings bind;
-          bind.texture(slots::kBloomChain, res.texture(d.down));
-          for (int level = levels - 2; level >= 0; --level) {
-            if (level < levels - 2)
-              glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-            const bool fromDown = level == levels - 2; // the coarsest level was never accumulated
-            bind.texture(slots::kBloomSource, res.texture(fromDown ? d.down : d.up), sampler_.id());
+    for (int level = levels - 2; level >= 0; --level) {
+      const bool fromDown = level == levels - 2; // the coarsest level was never accumulated
+      const UpData& u = graph.addPass<UpData>(
+          levelPassName("upsample", level),
+          [&](rg::PassBuilder& b, UpData& d) {
+            d.low = fromDown ? b.read(down, rg::Usage::Sampled, rg::Subresource::mip(level + 1))
+                             : b.read(up, rg::Usage::Sampled, rg::Subresource::mip(level + 1));
+            d.base = b.read(down, rg::Usage::Sampled, rg::Subresource::mip(level));
+            d.up = b.write(up, rg::Usage::StorageWrite, rg::Subresource::mip(level));
+          },
+          [this, level, half](const UpData& d, rg::PassResources& res) {
             BloomUpParams p;
             p.lowLod = static_cast<float>(level + 1);
             p.baseLod = static_cast<float>(level);
             p.hasBase = 1;
-            upParams_.update(p);
-            bind.uniformBuffer(slots::kPassBlock, upParams_.id());
+            upParams_[static_cast<std::size_t>(level)].update(p);
+            up_.use();
+            gl::ScopedBindings bind;
+            bind.texture(slots::kBloomChain, res.texture(d.base));
+            bind.texture(slots::kBloomSource, res.texture(d.low), sampler_.id());
+            bind.uniformBuffer(slots::kPassBlock, upParams_[static_cast<std::size_t>(level)].id());
             bind.image(slots::kOutImage, res.texture(d.up), GL_WRITE_ONLY, GL_RGBA16F, level);
             const glm::ivec2 ls = levelSize(half, level);
             up_.dispatchCovering(ls.x, ls.y);
-          }
-        });
-    accumulated = up.up;
+          });
+      up = u.up;
+    }
+    accumulated = up;
   }
 
   struct MixData {
@@ -105,7 +122,7 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
       "Bloom.mix",
       [&](rg::PassBuilder& b, MixData& d) {
         d.hdr = b.read(hdr, rg::Usage::Sampled);
-        d.bloom = b.read(accumulated, rg::Usage::Sampled);
+        d.bloom = b.read(accumulated, rg::Usage::Sampled, rg::Subresource::mip(0)); // textureLod 0
         d.out = b.write(b.create("hdr.bloom", {GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1}),
                         rg::Usage::StorageWrite);
       },

@@ -9,6 +9,8 @@
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
+#include <vector>
+
 namespace terranaut::passes {
 
 struct BloomSettings {
@@ -29,8 +31,8 @@ public:
 private:
   BloomSettings settings_;
   gl::Program down_, up_, mix_;
-  gl::UniformBlock<BloomDownParams> downParams_{"bloom.downParams"};
-  gl::UniformBlock<BloomUpParams> upParams_{"bloom.upParams"};
+  std::vector<gl::UniformBlock<BloomDownParams>> downParams_; // one per level
+  std::vector<gl::UniformBlock<BloomUpParams>> upParams_;
   gl::UniformBlock<BloomMixParams> mixParams_{"bloom.mixParams"};
   gl::Sampler sampler_;
 };

@@ -6,6 +6,7 @@
 #include "passes/atmosphere.h"
 #include "passes/render_data.h"
 #include "passes/slots.h"
+#include "render_graph/gl_backend.h"
 
 #include <algorithm>
 #include <string>
@@ -21,10 +22,22 @@ gl::Texture noiseCube(int size, const char* label) {
   t.setWrap(GL_REPEAT);
   return t;
 }
-void generate(const gl::Program& prog, const gl::Texture& tex) {
-  prog.use();
-  glBindImageTexture(slots::kOutImage, tex.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
-  prog.dispatchCovering(tex.desc().width, tex.desc().height, tex.desc().depth);
+// A pass of the start-up graph storing one noise cube.
+void addNoisePass(rg::RenderGraph& g, const char* name, const gl::Program& prog, const gl::Texture& tex) {
+  struct Data {
+    rg::TextureHandle cube;
+  };
+  g.addPass<Data>(
+      name,
+      [&](rg::PassBuilder& b, Data& d) {
+        d.cube = b.write(g.importTexture(name, tex.desc(), tex.id()), rg::Usage::StorageWrite);
+      },
+      [&prog](const Data& d, rg::PassResources& res) {
+        prog.use();
+        glBindImageTexture(slots::kOutImage, res.texture(d.cube), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        const rg::TextureDesc& desc = res.desc(d.cube);
+        prog.dispatchCovering(desc.width, desc.height, desc.depth);
+      });
 }
 } // namespace
 
@@ -42,10 +55,12 @@ PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atm
   gl::ScopedDebugGroup group("Clouds.noise");
   const gl::Program base = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl");
   const gl::Program detail = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl", {"DETAIL"});
-  generate(base, baseNoise_);
-  generate(detail, detailNoise_);
-  // Start-up work outside any frame graph: the noise is sampled by every later frame.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  // Start-up work outside any frame: a graph of its own, whose closing barrier makes the noise
+  // visible to every later frame's fetches.
+  rg::ImmediateGraph().run([&](rg::RenderGraph& g) {
+    addNoisePass(g, "clouds.baseNoise", base, baseNoise_);
+    addNoisePass(g, "clouds.detailNoise", detail, detailNoise_);
+  });
 }
 
 void PlanetClouds::setSettings(const CloudSettings& s) {

@@ -1,6 +1,8 @@
-// DynamicSky implementation: panorama, SH9 irradiance, GGX prefilter and BRDF LUT dispatches.
+// DynamicSky implementation: panorama, SH9 irradiance, GGX prefilter and BRDF LUT dispatches, each a
+// pass of the bake's own graph (bakeGraph_), so this file issues no barrier.
 #include "passes/dynamic_sky.h"
 
+#include "gl/bindings.h"
 #include "gl/debug_output.h"
 #include "passes/slots.h"
 
@@ -37,7 +39,8 @@ DynamicSky::DynamicSky(const gl::ShaderLoader& loader, Atmosphere& atmosphere, f
       prefiltered_{cube(q.prefilteredSize, q.prefilteredMips, "dynamicSky.prefiltered0"),
                    cube(q.prefilteredSize, q.prefilteredMips, "dynamicSky.prefiltered1")},
       brdf_({GL_TEXTURE_2D, GL_RG16F, q.brdfSize, q.brdfSize}, "dynamicSky.brdfLut"),
-      sh_({.size = 9 * 16, .flags = 0, .label = "dynamicSky.sh9"}) {
+      sh_({.size = 9 * 16, .flags = 0, .label = "dynamicSky.sh9"}),
+      bakeGraph_(std::make_unique<rg::ImmediateGraph>()) {
   skyView_.setFilter(GL_LINEAR, GL_LINEAR);
   skyView_.setWrap(GL_CLAMP_TO_EDGE);
   panorama_.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
@@ -50,50 +53,165 @@ DynamicSky::DynamicSky(const gl::ShaderLoader& loader, Atmosphere& atmosphere, f
 
 void DynamicSky::computeBrdfLut() {
   gl::ScopedDebugGroup group("DynamicSky.brdfLut");
-  brdfProg_.use();
-  glProgramUniform1i(brdfProg_.id(), brdfProg_.uniform("uSamples"), quality_.brdfSamples);
-  glBindImageTexture(slots::kOutImage, brdf_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
-  brdfProg_.dispatchCovering(quality_.brdfSize, quality_.brdfSize);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  bakeGraph_->run([this](rg::RenderGraph& g) {
+    struct Data {
+      rg::TextureHandle lut;
+    };
+    const auto lut = g.importTexture("ibl.brdfLut", brdf_.desc(), brdf_.id());
+    g.addPass<Data>(
+        "DynamicSky.brdfLut",
+        [&](rg::PassBuilder& b, Data& d) { d.lut = b.write(lut, rg::Usage::StorageWrite); },
+        [this](const Data& d, rg::PassResources& res) {
+          SkyBakeParams p;
+          p.samples = quality_.brdfSamples;
+          brdfParams_.update(p);
+          brdfProg_.use();
+          gl::ScopedBindings bind;
+          bind.uniformBuffer(slots::kPassBlock, brdfParams_.id());
+          bind.image(slots::kOutImage, res.texture(d.lut), GL_WRITE_ONLY, GL_RG16F);
+          brdfProg_.dispatchCovering(quality_.brdfSize, quality_.brdfSize);
+        });
+  });
 }
 
+// One step through the bake's own graph (see the file comment of dynamic_sky.h): the barriers between
+// its dispatches are derived from the passes below, and the graph's closing barrier makes the step's
+// results visible to the frame (and to the next step, possibly a frame later).
 void DynamicSky::runStep(int step, int set, glm::vec3 towardSun, glm::vec3 position, GLuint panorama) {
-  if (step == 0) {
-    atmosphere_.updateLutsIfDirty();
-    const glm::vec3 sun = glm::normalize(towardSun);
-    atmosphere_.dispatchSkyView(skyView_.id(), position, sun);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-    atmosphere_.bindShared(skyView_.id());
-    panoramaProg_.use();
-    glProgramUniform3fv(panoramaProg_.id(), panoramaProg_.uniform("uOrigin"), 1, &position.x);
-    glProgramUniform3fv(panoramaProg_.id(), panoramaProg_.uniform("uTowardSun"), 1, &sun.x);
-    glProgramUniform1f(panoramaProg_.id(), panoramaProg_.uniform("uExposure"), exposure_);
-    glBindImageTexture(slots::kOutImage, panorama_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    panoramaProg_.dispatchCovering(panorama_.desc().width, panorama_.desc().height);
-    // generateMipmap reads through the texture path.
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-    panorama_.generateMipmaps();
-    return;
-  }
-  glBindTextureUnit(slots::kPanorama, panorama);
-  if (step == 1) {
-    shProg_.use();
-    sh_.bindBase(GL_SHADER_STORAGE_BUFFER, slots::kShBuffer);
-    glDispatchCompute(1, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    irradianceProg_.use();
-    glBindImageTexture(slots::kOutImage, irradiance_[set].id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    irradianceProg_.dispatchCovering(quality_.irradianceSize, quality_.irradianceSize, 6);
-  } else {
-    const int m = step - 2;
-    const int size = std::max(quality_.prefilteredSize >> m, 1);
-    prefilterProg_.use();
-    glProgramUniform1f(prefilterProg_.id(), prefilterProg_.uniform("uRoughness"), mipRoughness(m));
-    glProgramUniform1i(prefilterProg_.id(), prefilterProg_.uniform("uSamples"), quality_.prefilterSamples);
-    glBindImageTexture(slots::kOutImage, prefiltered_[set].id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    prefilterProg_.dispatchCovering(size, size, 6);
-  }
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  if (step == 0)
+    atmosphere_.updateLutsIfDirty(); // a graph of its own, closed by a full barrier
+  bakeGraph_->run([&](rg::RenderGraph& g) {
+    const rg::TextureHandle pano = g.importTexture("dynamicSky.panorama", panorama_.desc(), panorama);
+    if (step == 0)
+      addPanoramaPasses(g, pano, glm::normalize(towardSun), position);
+    else if (step == 1)
+      addIrradiancePasses(g, pano, set);
+    else
+      addPrefilterPass(g, pano, set, step - 2);
+  });
+}
+
+// Sky view for the bake point, the panorama from it, then the panorama's mips (a transfer).
+void DynamicSky::addPanoramaPasses(rg::RenderGraph& g, rg::TextureHandle pano, glm::vec3 sun,
+                                   glm::vec3 position) {
+  const auto trans =
+      g.importTexture("atmosphere.transmittance",
+                      {GL_TEXTURE_2D, GL_RGBA16F, Atmosphere::kTransmittanceW, Atmosphere::kTransmittanceH},
+                      atmosphere_.transmittanceLut());
+  const auto ms =
+      g.importTexture("atmosphere.multiScattering",
+                      {GL_TEXTURE_2D, GL_RGBA16F, Atmosphere::kMultiScatSize, Atmosphere::kMultiScatSize},
+                      atmosphere_.multiScatLut());
+  struct One {
+    rg::TextureHandle t;
+  };
+  const One& view = g.addPass<One>(
+      "DynamicSky.skyView",
+      [&](rg::PassBuilder& b, One& d) {
+        b.read(trans, rg::Usage::Sampled);
+        b.read(ms, rg::Usage::Sampled);
+        d.t = b.write(g.importTexture("dynamicSky.skyView", skyView_.desc(), skyView_.id()),
+                      rg::Usage::StorageWrite);
+      },
+      [this, sun, position](const One& d, rg::PassResources& res) {
+        atmosphere_.dispatchSkyView(res.texture(d.t), position, sun);
+      });
+  const One& panorama = g.addPass<One>(
+      "DynamicSky.panorama",
+      [&](rg::PassBuilder& b, One& d) {
+        b.read(trans, rg::Usage::Sampled);
+        b.read(view.t, rg::Usage::Sampled);
+        d.t = b.write(pano, rg::Usage::StorageWrite, rg::Subresource::mip(0));
+      },
+      [this, sun, position](const One& d, rg::PassResources& res) {
+        atmosphere_.bindShared(skyView_.id());
+        SkyBakeParams p;
+        p.origin = position;
+        p.towardSun = sun;
+        p.exposure = exposure_;
+        panoramaParams_.update(p);
+        panoramaProg_.use();
+        gl::ScopedBindings bind;
+        bind.uniformBuffer(slots::kPassBlock, panoramaParams_.id());
+        bind.image(slots::kOutImage, res.texture(d.t), GL_WRITE_ONLY, GL_RGBA16F);
+        panoramaProg_.dispatchCovering(res.desc(d.t).width, res.desc(d.t).height);
+      });
+  g.addPass<One>(
+      "DynamicSky.panoramaMips",
+      [&](rg::PassBuilder& b, One& d) {
+        b.read(panorama.t, rg::Usage::TransferRead, rg::Subresource::mip(0));
+        d.t = b.write(panorama.t, rg::Usage::TransferWrite, {1, rg::Subresource::kAll});
+      },
+      [](const One& d, rg::PassResources& res) { glGenerateTextureMipmap(res.texture(d.t)); });
+}
+
+// SH9 projection of the panorama into the SSBO, then the irradiance cube from it.
+void DynamicSky::addIrradiancePasses(rg::RenderGraph& g, rg::TextureHandle pano, int set) {
+  struct ShData {
+    rg::TextureHandle pano;
+    rg::BufferHandle sh;
+  };
+  const ShData& sh = g.addPass<ShData>(
+      "DynamicSky.sh",
+      [&](rg::PassBuilder& b, ShData& d) {
+        d.pano = b.read(pano, rg::Usage::Sampled);
+        d.sh = b.write(g.importBuffer("dynamicSky.sh9", {sh_.size()}, sh_.id()), rg::Usage::SsboWrite);
+      },
+      [this](const ShData& d, rg::PassResources& res) {
+        shProg_.use();
+        gl::ScopedBindings bind;
+        bind.texture(slots::kPanorama, res.texture(d.pano));
+        bind.storageBuffer(slots::kShBuffer, res.buffer(d.sh));
+        glDispatchCompute(1, 1, 1);
+      });
+  struct IrrData {
+    rg::BufferHandle sh;
+    rg::TextureHandle cube;
+  };
+  g.addPass<IrrData>(
+      "DynamicSky.irradiance",
+      [&](rg::PassBuilder& b, IrrData& d) {
+        d.sh = b.read(sh.sh, rg::Usage::SsboRead);
+        d.cube = b.write(g.importTexture("ibl.irradiance", irradiance_[set].desc(), irradiance_[set].id()),
+                         rg::Usage::StorageWrite);
+      },
+      [this](const IrrData& d, rg::PassResources& res) {
+        irradianceProg_.use();
+        gl::ScopedBindings bind;
+        bind.storageBuffer(slots::kShBuffer, res.buffer(d.sh));
+        bind.image(slots::kOutImage, res.texture(d.cube), GL_WRITE_ONLY, GL_RGBA16F, 0, GL_TRUE);
+        irradianceProg_.dispatchCovering(quality_.irradianceSize, quality_.irradianceSize, 6);
+      });
+}
+
+// GGX prefilter of mip m of the specular cube from the mipped panorama.
+void DynamicSky::addPrefilterPass(rg::RenderGraph& g, rg::TextureHandle pano, int set, int m) {
+  struct Data {
+    rg::TextureHandle pano, cube;
+  };
+  while (static_cast<int>(prefilterParams_.size()) <= m)
+    prefilterParams_.emplace_back("dynamicSky.prefilterParams");
+  g.addPass<Data>(
+      "DynamicSky.prefilter",
+      [&](rg::PassBuilder& b, Data& d) {
+        d.pano = b.read(pano, rg::Usage::Sampled);
+        d.cube = b.write(g.importTexture("ibl.prefiltered", prefiltered_[set].desc(), prefiltered_[set].id()),
+                         rg::Usage::StorageWrite, rg::Subresource::mip(m));
+      },
+      [this, m](const Data& d, rg::PassResources& res) {
+        const int size = std::max(quality_.prefilteredSize >> m, 1);
+        SkyBakeParams p;
+        p.roughness = mipRoughness(m);
+        p.samples = quality_.prefilterSamples;
+        gl::UniformBlock<SkyBakeParams>& block = prefilterParams_[static_cast<std::size_t>(m)];
+        block.update(p);
+        prefilterProg_.use();
+        gl::ScopedBindings bind;
+        bind.texture(slots::kPanorama, res.texture(d.pano));
+        bind.uniformBuffer(slots::kPassBlock, block.id());
+        bind.image(slots::kOutImage, res.texture(d.cube), GL_WRITE_ONLY, GL_RGBA16F, m, GL_TRUE);
+        prefilterProg_.dispatchCovering(size, size, 6);
+      });
 }
 
 void DynamicSky::bake(glm::vec3 towardSun, glm::vec3 position) {

@@ -13,11 +13,17 @@
 // GL objects: create and use on the context's thread. The caller gates bake() (game::IblBakeGate).
 #pragma once
 
+#include "gl/bindings.h"
 #include "gl/buffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "passes/atmosphere.h"
+#include "passes/pass_params.h"
+#include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
+
+#include <memory>
+#include <vector>
 
 namespace terranaut::passes {
 
@@ -36,8 +42,8 @@ public:
   DynamicSky(const gl::ShaderLoader& loader, Atmosphere& atmosphere, float bakeExposure = 0.7f,
              DynamicSkyQuality quality = {});
 
-  // Immediate GL: panorama from `position` with the sun toward `towardSun`, then convolve(). Ends with
-  // the barriers that make the results visible to texture fetches.
+  // Immediate GL: panorama from `position` with the sun toward `towardSun`, then convolve(). Each step
+  // is a small graph of its own whose closing barrier makes the results visible to texture fetches.
   void bake(glm::vec3 towardSun, glm::vec3 position);
   // Convolves any equirect RGBA16F panorama of panorama() size with a full mip chain (tests, custom
   // skies); bake() calls it with panorama().
@@ -82,6 +88,10 @@ private:
   void computeBrdfLut();
   // Step 0: sky view + panorama + mips; 1: SH9 + irradiance; 2 + m: prefilter mip m; into `set`.
   void runStep(int step, int set, glm::vec3 towardSun, glm::vec3 position, GLuint panorama);
+  void addPanoramaPasses(render_graph::RenderGraph& g, render_graph::TextureHandle pano, glm::vec3 sun,
+                         glm::vec3 position);
+  void addIrradiancePasses(render_graph::RenderGraph& g, render_graph::TextureHandle pano, int set);
+  void addPrefilterPass(render_graph::RenderGraph& g, render_graph::TextureHandle pano, int set, int mip);
 
   Atmosphere& atmosphere_;
   float exposure_;
@@ -89,6 +99,12 @@ private:
   gl::Program panoramaProg_, shProg_, irradianceProg_, prefilterProg_, brdfProg_;
   gl::Texture skyView_, panorama_, irradiance_[2], prefiltered_[2], brdf_;
   gl::Buffer sh_;
+  gl::UniformBlock<SkyBakeParams> brdfParams_{"dynamicSky.brdfParams"},
+      panoramaParams_{"dynamicSky.panoramaParams"};
+  std::vector<gl::UniformBlock<SkyBakeParams>> prefilterParams_; // one per mip
+  // The bake's own graph (steps run inside a frame pass or immediately); kept so its runtime carries
+  // the bake objects' hazards from step to step.
+  std::unique_ptr<render_graph::ImmediateGraph> bakeGraph_;
   int bakes_ = 0;
   int front_ = 0; // the set the lighting reads
   BakeJob job_, queued_;

@@ -4,8 +4,6 @@
 #include "gl/bindings.h"
 #include "passes/slots.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -90,26 +88,28 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
         const bool plane =
             brush.look == BrushLook::Flatten && brush.plane && glm::length(brush.planeNormal) > 1e-6f;
         const glm::vec3 n = plane ? glm::normalize(brush.planeNormal) : glm::vec3(0.0f, 1.0f, 0.0f);
-        glUniform4f(program_.uniform("uSphere"), brush.center.x, brush.center.y, brush.center.z,
-                    brush.radius);
-        glUniform3f(program_.uniform("uColor"), color.x, color.y, color.z);
-        glUniform1f(program_.uniform("uAlpha"), 0.3f);
-        glUniform1i(program_.uniform("uShape"), shaped ? static_cast<int>(brush.shape) : 0);
-        glUniformMatrix3fv(program_.uniform("uShapeFrame"), 1, GL_FALSE, glm::value_ptr(frame));
-        glUniform1f(program_.uniform("uShapeHalf"), brush.shapeHalf);
-        glUniform1i(program_.uniform("uPlaneOn"), plane ? 1 : 0);
-        glUniform4f(program_.uniform("uPlane"), n.x, n.y, n.z, glm::dot(n, brush.planePoint));
-        glUniform3f(program_.uniform("uPlaneColor"), kFlattenPlaneColor.x, kFlattenPlaneColor.y,
-                    kFlattenPlaneColor.z);
-        gl::ScopedBindings bind;
-        bind.texture(slots::kDepth, res.texture(data.depth));
-        bind.image(slots::kOutImage, res.texture(data.hdr), GL_READ_WRITE, GL_RGBA16F);
         const auto& desc = res.desc(data.hdr);
         const PixelRect rect = brushGizmoRect(brush, viewProj, {desc.width, desc.height});
         const glm::ivec2 extent = rect.max - rect.min;
         if (extent.x <= 0 || extent.y <= 0)
           return; // off-screen
-        glUniform2i(program_.uniform("uOrigin"), rect.min.x, rect.min.y);
+        BrushGizmoParams p;
+        p.sphere = glm::vec4(brush.center, brush.radius);
+        p.color = color;
+        p.alpha = 0.3f;
+        for (int c = 0; c < 3; ++c)
+          p.shapeFrame[c] = glm::vec4(frame[c], 0.0f);
+        p.shape = shaped ? static_cast<int>(brush.shape) : 0;
+        p.shapeHalf = brush.shapeHalf;
+        p.planeOn = plane ? 1 : 0;
+        p.plane = glm::vec4(n, glm::dot(n, brush.planePoint));
+        p.planeColor = kFlattenPlaneColor;
+        p.origin = rect.min;
+        params_.update(p);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kDepth, res.texture(data.depth));
+        bind.image(slots::kOutImage, res.texture(data.hdr), GL_READ_WRITE, GL_RGBA16F);
+        bind.uniformBuffer(slots::kPassBlock, params_.id());
         program_.dispatchCovering(extent.x, extent.y);
       });
   return d.hdr;

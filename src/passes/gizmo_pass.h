@@ -3,8 +3,10 @@
 // its cube or cylinder, and the flatten brush shows its plane as a disc inside the sphere. Compute, not
 // raster: the sphere can cover most of the screen, and fragment shaders are slow on the NVIDIA target.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -34,6 +36,7 @@ public:
 
 private:
   gl::Program program_; // compute: analytic ray hit per pixel (see glsl/gizmo/brush.comp.glsl)
+  gl::UniformBlock<BrushGizmoParams> params_{"gizmo.params"};
 };
 
 } // namespace terranaut::passes

@@ -1,7 +1,9 @@
 // Gtao: ground-truth ambient occlusion (Jimenez et al. 2016) after the G-buffer: half-res horizon
 // search over the G-buffer depth + normal, depth-aware 4x4 denoise, depth-aware upsample -> AoData.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/program.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -31,6 +33,9 @@ public:
 private:
   GtaoSettings settings_;
   gl::Program horizon_, denoise_, upsample_;
+  gl::UniformBlock<GtaoHorizonParams> horizonParams_{"gtao.horizonParams"};
+  gl::UniformBlock<GtaoFilterParams> denoiseParams_{"gtao.denoiseParams"},
+      upsampleParams_{"gtao.upsampleParams"};
 };
 
 } // namespace terranaut::passes

@@ -1,5 +1,6 @@
 // std140 mirrors of the per-pass parameter blocks (binding slots::kPassBlock) of the TAA resolve,
-// the debug views, the exposure adaptation and the bloom chain; each names its GLSL block.
+// the debug views, the exposure adaptation, the bloom chain, GTAO, the brush gizmo and the IBL bake;
+// each names its GLSL block.
 // tests/passes/slots_test.cpp checks the offsets against the driver's (LightingParams lives in
 // src/passes/lighting_pass.h).
 #pragma once
@@ -67,5 +68,59 @@ struct BloomMixParams {
   float pad[2]{};
 };
 static_assert(sizeof(BloomMixParams) == 16 && offsetof(BloomMixParams, invLevels) == 4);
+
+// SkyBakeParams, glsl/sky/bake_params.glsl (sky-view bake, panorama, prefilter, BRDF LUT shaders).
+struct SkyBakeParams {
+  glm::vec3 origin{0.0f};
+  float exposure = 1.0f;
+  glm::vec3 towardSun{0.0f, 1.0f, 0.0f};
+  float roughness = 0.0f;
+  std::int32_t samples = 1;
+  float pad[3]{};
+};
+static_assert(sizeof(SkyBakeParams) == 48 && offsetof(SkyBakeParams, exposure) == 12 &&
+              offsetof(SkyBakeParams, towardSun) == 16 && offsetof(SkyBakeParams, roughness) == 28 &&
+              offsetof(SkyBakeParams, samples) == 32);
+
+// GtaoHorizonParams, glsl/gtao/horizon.comp.glsl.
+struct GtaoHorizonParams {
+  std::int32_t slices = 1;
+  std::int32_t steps = 1;  // per side
+  float radius = 1.0f;     // world units
+  float falloffMul = 0.0f; // weight = saturate(dist * mul + add)
+  float falloffAdd = 1.0f;
+  float maxRadiusPx = 1.0f; // full-res pixels
+  float power = 1.0f;
+  std::int32_t frameNoise = 0; // added to the noise index
+};
+static_assert(sizeof(GtaoHorizonParams) == 32 && offsetof(GtaoHorizonParams, falloffAdd) == 16 &&
+              offsetof(GtaoHorizonParams, frameNoise) == 28);
+// GtaoFilterParams, glsl/gtao/gtao_common.glsl (the denoise and upsample shaders).
+struct GtaoFilterParams {
+  float depthTolerance = 0.1f; // relative view-distance difference that gets zero weight
+  float pad[3]{};
+};
+static_assert(sizeof(GtaoFilterParams) == 16);
+
+// BrushGizmoParams, glsl/gizmo/brush.comp.glsl. mat3 in std140 is three vec4-strided columns.
+struct BrushGizmoParams {
+  glm::vec4 sphere{0.0f}; // xyz centre, w radius
+  glm::vec3 color{1.0f};
+  float alpha = 0.3f;
+  glm::vec4 shapeFrame[3]{}; // columns right, up, forward (xyz)
+  std::int32_t shape = 0;    // 0 sphere, 1 cube, 2 cylinder
+  float shapeHalf = 0.0f;
+  std::int32_t planeOn = 0;
+  float pad0 = 0.0f;
+  glm::vec4 plane{0.0f}; // xyz unit normal, w = dot(normal, point on the plane)
+  glm::vec3 planeColor{0.0f};
+  float pad1 = 0.0f;
+  glm::ivec2 origin{0}; // the dispatch's screen-rectangle corner
+  std::int32_t pad2[2]{};
+};
+static_assert(sizeof(BrushGizmoParams) == 144 && offsetof(BrushGizmoParams, alpha) == 28 &&
+              offsetof(BrushGizmoParams, shapeFrame) == 32 && offsetof(BrushGizmoParams, shape) == 80 &&
+              offsetof(BrushGizmoParams, planeOn) == 88 && offsetof(BrushGizmoParams, plane) == 96 &&
+              offsetof(BrushGizmoParams, planeColor) == 112 && offsetof(BrushGizmoParams, origin) == 128);
 
 } // namespace terranaut::passes

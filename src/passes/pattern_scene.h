@@ -5,6 +5,9 @@
 #include "gl/objects.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "render_graph/gl_backend.h"
+
+#include <memory>
 
 namespace terranaut::passes {
 
@@ -20,6 +23,7 @@ private:
   gl::Texture pattern_, triangle_, out_;
   gl::Framebuffer fbo_;
   gl::VertexArray vao_;
+  std::unique_ptr<render_graph::ImmediateGraph> graph_; // render()'s graph, kept across frames
 };
 
 } // namespace terranaut::passes

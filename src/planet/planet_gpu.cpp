@@ -3,6 +3,7 @@
 #include "planet/planet_gpu.h"
 
 #include "gl/debug_output.h"
+#include "gl/readback.h"
 #include "passes/render_data.h"
 #include "passes/slots.h"
 #include "planet/mc_tables.h"
@@ -20,7 +21,6 @@ namespace terranaut::planet {
 
 namespace {
 
-constexpr GLbitfield kReadbackBarriers = GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT;
 constexpr std::uint64_t kMaxPoolVertices = 0xFFFFFF00u; // commands address vertices with 32 bits
 
 gl::Buffer makeBuffer(std::size_t bytes, const void* data, const char* label,
@@ -308,7 +308,7 @@ void PlanetGpu::drawShadow(const glm::mat4& lightViewProj, int /*cascade: the pa
 }
 
 std::vector<gpu::DrawArraysIndirectCommand> PlanetGpu::readCommands() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier(); // synchronous read-back outside any frame (src/gl/readback.h)
   return commands_.readAll<gpu::DrawArraysIndirectCommand>();
 }
 
@@ -323,12 +323,12 @@ std::vector<MeshVertex> PlanetGpu::readMesh() const {
 }
 
 std::vector<MeshVertex> PlanetGpu::readPool() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier(); // synchronous read-back outside any frame (src/gl/readback.h)
   return vertices_ ? vertices_.readAll<MeshVertex>() : std::vector<MeshVertex>{};
 }
 
 std::vector<float> PlanetGpu::readDensityMirror() const {
-  glMemoryBarrier(kReadbackBarriers);
+  gl::hostAccessBarrier(); // synchronous read-back outside any frame (src/gl/readback.h)
   return density_.readAll<float>();
 }
 
@@ -342,11 +342,11 @@ void PlanetGpu::dispatchMarchNow(bool everything) {
   }
   if (jobs_.empty())
     return;
-  recordMarch();
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  recordWriteCommands();
-  glMemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-  ++marchCount_;
+  // The frame's two passes through a graph of their own: it derives the barrier between them, and
+  // its closing barrier makes the mesh visible to draws and read-backs.
+  if (!immediate_)
+    immediate_ = std::make_unique<render_graph::ImmediateGraph>();
+  immediate_->run([this](render_graph::RenderGraph& g) { addMarchPass(g); });
 }
 
 double measureMarchMs(PlanetGpu& gpu, int iterations, bool finishCpu) {

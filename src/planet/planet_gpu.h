@@ -14,10 +14,12 @@
 #include "planet/chunk_pool.h"
 #include "planet/cpu_marcher.h"
 #include "planet/mc_gpu_layout.h"
+#include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -95,8 +97,8 @@ public:
   std::size_t poolBytes() const { return vertices_.size(); }
   std::size_t meshBytes() const; // pool + commands + counters + jobs
 
-  // Runs the march kernels right now, outside any graph (benchmarks and tests; the caller times them):
-  // the scheduled jobs, or with everything = true every non-empty chunk.
+  // Runs the march kernels right now, outside the frame, through a graph of its own (benchmarks and
+  // tests; the caller times them): the scheduled jobs, or with everything = true every non-empty chunk.
   void dispatchMarchNow(bool everything = true);
 
 private:
@@ -106,6 +108,7 @@ private:
   void recordMarch();         // jobs upload + cs_march
   void recordWriteCommands(); // cs_write_commands
   void drawIndirect() const;
+  std::unique_ptr<render_graph::ImmediateGraph> immediate_; // dispatchMarchNow's graph, made on first use
 
   int n_;
   PlanetGpuOptions options_;

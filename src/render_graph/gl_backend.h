@@ -40,9 +40,11 @@ private:
   std::unordered_map<std::uint32_t, gl::Query> queries_;
 };
 
-// One-off GPU work outside the frame (start-up bakes, benchmarks, tests) through a graph of its own,
-// so its barriers are derived like the frame's. The frame's runtime does not see what it touched, so
-// run() ends with a full barrier: everything it wrote is visible to whatever comes next.
+// One-off GPU work outside the frame (start-up bakes, benchmarks, tests, the sky bake's steps) through
+// a graph of its own, so its barriers are derived like the frame's. The frame's runtime does not see
+// what it touched, so run() ends with a full barrier: everything it wrote is visible to whatever comes
+// next. Keep one alive across runs over the same objects: its runtime carries their hazards (already
+// covered by that closing barrier) so a later run derives only what is new.
 class ImmediateGraph {
 public:
   ImmediateGraph() : runtime_(backend_, RuntimeOptions{TimingMode::Off}) {}
@@ -53,7 +55,9 @@ public:
     build(graph);
     graph.execute();
     backend_.memoryBarrier(GL_ALL_BARRIER_BITS);
+    runtime_.coverCarried(GL_ALL_BARRIER_BITS);
   }
+  GraphRuntime& runtime() { return runtime_; }
 
 private:
   GlBackend backend_{false};

@@ -27,6 +27,13 @@ void GraphRuntime::carry(ResourceKind kind, std::uint32_t id, std::vector<Carrie
 void GraphRuntime::forget(ResourceKind kind, std::uint32_t id) {
   carried_.erase(key(kind, id));
 }
+void GraphRuntime::coverCarried(GLbitfield bits) {
+  for (auto& [k, hazards] : carried_)
+    for (CarriedHazard& h : hazards) {
+      h.storeCovered |= bits;
+      h.accessCovered |= bits;
+    }
+}
 
 RenderGraph::RenderGraph(GraphRuntime& runtime) : runtime_(runtime), epoch_(gNextEpoch.fetch_add(1)) {
   passes_.reserve(32);

@@ -71,6 +71,9 @@ public:
   void carry(ResourceKind kind, std::uint32_t id, std::vector<CarriedHazard> hazards);
   // For owners that delete an imported object: its name may come back for an unrelated one.
   void forget(ResourceKind kind, std::uint32_t id);
+  // Someone issued glMemoryBarrier(bits) after the last graph (ImmediateGraph's closing barrier):
+  // every carried hazard counts those bits as issued, so the next graph does not repeat them.
+  void coverCarried(GLbitfield bits);
 
 private:
   static std::uint64_t key(ResourceKind kind, std::uint32_t id) {

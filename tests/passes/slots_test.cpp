@@ -1,6 +1,7 @@
 // Binding slots named once: every #define of glsl/lib/slots.glsl equals its C++ mirror in
 // src/passes/slots.h (and no slot is missing on either side of the table), the driver reports the
-// named units for the shaders' samplers, and every per-pass std140 block matches its C++ mirror.
+// named units for the shaders' samplers, and every per-pass std140 block matches its C++ mirror
+// (lighting, TAA, debug view, exposure, bloom, GTAO, brush gizmo, IBL bake).
 #include "common/gl_test_context.h"
 #include "common/test_paths.h"
 #include "gl/debug_output.h"
@@ -211,6 +212,63 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
   EXPECT_EQ(mix.offsets,
             (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
                                           {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}));
+  EXPECT_NO_GL_ERRORS();
+}
+
+// The blocks that replaced GTAO's, the brush gizmo's and the IBL bake's loose uniforms.
+TEST(Slots, GtaoGizmoAndSkyBakeBlocksMatchTheirStd140Mirrors) {
+  REQUIRE_GL();
+  using passes::GtaoHorizonParams, passes::GtaoFilterParams, passes::BrushGizmoParams, passes::SkyBakeParams;
+  const auto o = [](std::size_t v) { return static_cast<GLint>(v); };
+  using Offsets = std::map<std::string, GLint>;
+  const BlockLayout horizon = blockLayout("gtao/horizon.comp.glsl", "GtaoHorizonParams",
+                                          {"uSlices", "uSteps", "uRadius", "uFalloffMul", "uFalloffAdd",
+                                           "uMaxRadiusPx", "uPower", "uFrameNoise"});
+  EXPECT_EQ(horizon.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(horizon.size, o(sizeof(GtaoHorizonParams)));
+  EXPECT_EQ(horizon.offsets, (Offsets{{"uSlices", o(offsetof(GtaoHorizonParams, slices))},
+                                      {"uSteps", o(offsetof(GtaoHorizonParams, steps))},
+                                      {"uRadius", o(offsetof(GtaoHorizonParams, radius))},
+                                      {"uFalloffMul", o(offsetof(GtaoHorizonParams, falloffMul))},
+                                      {"uFalloffAdd", o(offsetof(GtaoHorizonParams, falloffAdd))},
+                                      {"uMaxRadiusPx", o(offsetof(GtaoHorizonParams, maxRadiusPx))},
+                                      {"uPower", o(offsetof(GtaoHorizonParams, power))},
+                                      {"uFrameNoise", o(offsetof(GtaoHorizonParams, frameNoise))}}));
+  for (const char* shader : {"gtao/denoise.comp.glsl", "gtao/upsample.comp.glsl"}) {
+    const BlockLayout filter = blockLayout(shader, "GtaoFilterParams", {"uDepthTolerance"});
+    EXPECT_EQ(filter.binding, GLint(slots::kPassBlock)) << shader;
+    EXPECT_EQ(filter.size, o(sizeof(GtaoFilterParams))) << shader;
+    EXPECT_EQ(filter.offsets, (Offsets{{"uDepthTolerance", o(offsetof(GtaoFilterParams, depthTolerance))}}))
+        << shader;
+  }
+  const BlockLayout gizmo = blockLayout("gizmo/brush.comp.glsl", "BrushGizmoParams",
+                                        {"uSphere", "uColor", "uAlpha", "uShapeFrame", "uShape", "uShapeHalf",
+                                         "uPlaneOn", "uPlane", "uPlaneColor", "uOrigin"});
+  EXPECT_EQ(gizmo.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(gizmo.size, o(sizeof(BrushGizmoParams)));
+  EXPECT_EQ(gizmo.offsets, (Offsets{{"uSphere", o(offsetof(BrushGizmoParams, sphere))},
+                                    {"uColor", o(offsetof(BrushGizmoParams, color))},
+                                    {"uAlpha", o(offsetof(BrushGizmoParams, alpha))},
+                                    {"uShapeFrame", o(offsetof(BrushGizmoParams, shapeFrame))},
+                                    {"uShape", o(offsetof(BrushGizmoParams, shape))},
+                                    {"uShapeHalf", o(offsetof(BrushGizmoParams, shapeHalf))},
+                                    {"uPlaneOn", o(offsetof(BrushGizmoParams, planeOn))},
+                                    {"uPlane", o(offsetof(BrushGizmoParams, plane))},
+                                    {"uPlaneColor", o(offsetof(BrushGizmoParams, planeColor))},
+                                    {"uOrigin", o(offsetof(BrushGizmoParams, origin))}}));
+  const Offsets bakeOffsets{{"uOrigin", o(offsetof(SkyBakeParams, origin))},
+                            {"uExposure", o(offsetof(SkyBakeParams, exposure))},
+                            {"uTowardSun", o(offsetof(SkyBakeParams, towardSun))},
+                            {"uRoughness", o(offsetof(SkyBakeParams, roughness))},
+                            {"uSamples", o(offsetof(SkyBakeParams, samples))}};
+  for (const char* shader : {"sky/panorama.comp.glsl", "sky/prefilter.comp.glsl", "sky/brdf_lut.comp.glsl",
+                             "sky/sky_view_lut.comp.glsl"}) {
+    const BlockLayout bake = blockLayout(shader, "SkyBakeParams",
+                                         {"uOrigin", "uExposure", "uTowardSun", "uRoughness", "uSamples"});
+    EXPECT_EQ(bake.binding, GLint(slots::kPassBlock)) << shader;
+    EXPECT_EQ(bake.size, o(sizeof(SkyBakeParams))) << shader;
+    EXPECT_EQ(bake.offsets, bakeOffsets) << shader;
+  }
   EXPECT_NO_GL_ERRORS();
 }
 

@@ -1,18 +1,14 @@
 // Barrier derivation: the usage-pair table for every transition, and the bits the compiled graph
 // issues (union per pass, no repeats once issued, imports, write-after-read, pooled aliasing).
+#include "graph_fixture.h"
 #include "render_graph/barriers.h"
-#include "render_graph/null_backend.h"
-#include "render_graph/render_graph.h"
-
-#include <gtest/gtest.h>
 
 using namespace terranaut::render_graph;
+using namespace terranaut::render_graph::graph_testing;
 
 namespace {
 
 const TextureDesc kTex{GL_TEXTURE_2D, GL_RGBA16F, 32, 32, 1, 1};
-struct Empty {};
-auto noop = [](const Empty&, PassResources&) {};
 
 constexpr Usage kTextureUsages[] = {Usage::Sampled,         Usage::StorageRead,     Usage::StorageWrite,
                                     Usage::ColorAttachment, Usage::DepthAttachment, Usage::TransferRead,
@@ -59,10 +55,7 @@ GLbitfield expectedBuffer(Usage before, Usage after) {
   return bits;
 }
 
-struct BarrierTest : ::testing::Test {
-  NullBackend backend;
-  GraphRuntime runtime{backend};
-};
+struct BarrierTest : GraphFixture {};
 
 } // namespace
 

@@ -2,25 +2,17 @@
 // accesses in the GraphRuntime, and the next graph importing them derives the barriers from those,
 // including the bits the earlier graph already issued. Also the per-mip writes, the transfer /
 // host-readback / present usages, desc() in setup and createTexture outside a pass.
-#include "render_graph/null_backend.h"
-#include "render_graph/render_graph.h"
-
-#include <gtest/gtest.h>
+#include "graph_fixture.h"
 
 using namespace terranaut::render_graph;
+using namespace terranaut::render_graph::graph_testing;
 
 namespace {
 
 const TextureDesc kTex{GL_TEXTURE_2D, GL_RGBA16F, 32, 32, 1, 1};
 const TextureDesc kChain{GL_TEXTURE_2D, GL_RGBA16F, 32, 32, 1, 4};
 constexpr std::uint32_t kHistoryId = 7, kVertsId = 8;
-struct Empty {};
-auto noop = [](const Empty&, PassResources&) {};
-
-struct CrossFrameTest : ::testing::Test {
-  NullBackend backend;
-  GraphRuntime runtime{backend};
-
+struct CrossFrameTest : GraphFixture {
   // Frame 1: a compute pass image-stores into the persistent texture and SSBO-writes the buffer.
   void writerFrame() {
     RenderGraph g(runtime);
@@ -53,13 +45,6 @@ struct CrossFrameTest : ::testing::Test {
         noop);
     g.execute();
     return g.barriersBefore("read");
-  }
-  GLbitfield barrierEventBefore(const std::string& pass) const {
-    GLbitfield bits = 0;
-    for (std::size_t i = 0; i + 1 < backend.events.size(); ++i)
-      if (backend.events[i].kind == NullBackend::Event::Kind::Barrier && backend.events[i + 1].name == pass)
-        bits |= backend.events[i].bits;
-    return bits;
   }
 };
 
@@ -353,4 +338,15 @@ TEST_F(CrossFrameTest, DescInSetupAndCreateOutsideAPass) {
       },
       noop);
   EXPECT_THROW(bad.compile(), RenderGraphError);
+}
+
+TEST_F(CrossFrameTest, BarrierIssuedBetweenGraphsCoversTheCarriedHazards) {
+  // ImmediateGraph's closing barrier (src/render_graph/gl_backend.h) goes to the runtime as
+  // coverCarried: the next graph does not repeat those bits, and still issues the ones not covered.
+  writerFrame();
+  runtime.coverCarried(GL_TEXTURE_FETCH_BARRIER_BIT);
+  EXPECT_EQ(readerFrame(true, true), GLbitfield(GL_COMMAND_BARRIER_BIT));
+  writerFrame();
+  runtime.coverCarried(GL_ALL_BARRIER_BITS);
+  EXPECT_EQ(readerFrame(true, true), 0u);
 }

@@ -1,36 +1,19 @@
 // Render graph core without GL (NullBackend): culling, renaming, imports, ordering, every error case,
 // PassResources resolution, the blackboard and the Graphviz dump.
-#include "render_graph/null_backend.h"
-#include "render_graph/render_graph.h"
-
-#include <gtest/gtest.h>
+#include "graph_fixture.h"
 
 #include <sstream>
 
 using namespace terranaut::render_graph;
+using namespace terranaut::render_graph::graph_testing;
 
 namespace {
 
 const TextureDesc kHdr{GL_TEXTURE_2D, GL_RGBA16F, 64, 32, 1, 1};
-struct Empty {};
 struct One {
   TextureHandle t;
 };
-auto noop = [](const auto&, PassResources&) {};
-
-std::string compileError(RenderGraph& g) {
-  try {
-    g.compile();
-  } catch (const RenderGraphError& e) {
-    return e.what();
-  }
-  return {};
-}
-
-struct GraphTest : ::testing::Test {
-  NullBackend backend;
-  GraphRuntime runtime{backend};
-};
+struct GraphTest : GraphFixture {};
 
 } // namespace
 

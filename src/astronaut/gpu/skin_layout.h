@@ -1,4 +1,5 @@
-// C++ mirror of glsl/astronaut/skin_layout.glsl: SSBO bindings and the skinned vertex record.
+// C++ mirror of glsl/astronaut/skin_layout.glsl: SSBO bindings and the skinned vertex record
+// (tests/astronaut/astronaut_slots_test.cpp checks the bindings against the linked shaders).
 #pragma once
 #include <cstddef>
 
@@ -25,6 +26,7 @@ enum SkinBinding : unsigned {
 };
 
 // Texture unit of uBaseColorTex in glsl/astronaut/astronaut.frag.glsl (`layout(binding = 0)`).
+// tests/astronaut/astronaut_slots_test.cpp asks the driver for it and for every SkinBinding above.
 inline constexpr unsigned kBaseColorUnit = 0;
 
 } // namespace terranaut::astronaut::gpu

@@ -1,0 +1,4 @@
+// Fixture: the render graph itself issues barriers; the check skips src/render_graph/.
+void memoryBarrier(unsigned bits) {
+  glMemoryBarrier(bits);
+}
