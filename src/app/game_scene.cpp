@@ -274,6 +274,8 @@ void GameScene::dumpState(nlohmann::json& j) const {
   j["triangle_count"] = renderer_->triangleCount();
   j["quality"] = passes::qualityName(quality_.quality);
   j["sky_view_lut_builds"] = renderer_->atmosphere()->skyViewBuilds();
+  if (const passes::PlanetClouds* c = renderer_->clouds())
+    j["cloud_shadow_builds"] = c->shadowMapBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
   j["terrain_mesh_bytes"] = planet_->meshBytes();
   if (!planet_->poolError().empty())

@@ -54,6 +54,7 @@ void PlanetClouds::setSettings(const CloudSettings& s) {
   settings_.quality.lightTaps = built.lightTaps;
   settings_.quality.baseNoiseSize = built.baseNoiseSize;
   settings_.quality.detailNoiseSize = built.detailNoiseSize;
+  shadowGate_.invalidate(); // coverage, extinction, tiles... all shape the map
 }
 
 glm::ivec2 PlanetClouds::overlaySize(glm::ivec2 full) const {
@@ -67,7 +68,7 @@ CloudShadowFrame PlanetClouds::shadowFrame(glm::vec3 towardSun, float planetRadi
   return cloudShadowFrame(towardSun, base, top + 1.0f);
 }
 
-void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towardSun) {
+void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towardSun, glm::vec3 shadowSun) {
   const CloudSettings& s = settings_;
   const CloudQuality& q = s.quality;
   const float rIn = planetRadius + s.baseAltitude, rOut = planetRadius + s.topAltitude;
@@ -79,7 +80,8 @@ void PlanetClouds::updateUniforms(float time, float planetRadius, glm::vec3 towa
   u.ambient = glm::vec4(s.ambient, 0.0f);
   u.steps = {q.minSteps, std::max(q.minSteps, q.maxSteps), q.downscale(), std::max(1, q.shadowSteps)};
   if (q.shadowMapSize > 0) {
-    const CloudShadowFrame f = shadowFrame(towardSun, planetRadius);
+    (void)towardSun; // the march reads the sun from the view block
+    const CloudShadowFrame f = shadowFrame(shadowSun, planetRadius);
     u.shadowU = glm::vec4(f.u, 0.5f / f.extent);
     u.shadowV = glm::vec4(f.v, 0.0f);
     u.shadowS = glm::vec4(f.s, f.planeDistance);
@@ -123,6 +125,12 @@ void PlanetClouds::dispatchShadowMap(GLuint map, int size) const {
   shadowProg_.dispatchCovering(size, size);
 }
 
+// This frame's block: the current wind frame for the march, the shadow map's build frame for the lookup.
+void PlanetClouds::frameUniforms(const FrameInputs& in) {
+  updateUniforms(in.time, in.planetRadius, in.towardSun,
+                 shadowGate_.builds() > 0 ? shadowGate_.built().towardSun : in.towardSun);
+}
+
 rg::BufferHandle PlanetClouds::importParams(rg::RenderGraph& g) const {
   return g.importBuffer("clouds.params", {sizeof(CloudUniforms)}, ubo_.id());
 }
@@ -131,23 +139,33 @@ std::optional<CloudShadowData> PlanetClouds::addShadowPass(rg::RenderGraph& g, c
   const int n = settings_.quality.shadowMapSize;
   if (!in.clouds || n <= 0)
     return std::nullopt;
-  updateUniforms(in.time, in.planetRadius, in.towardSun);
+  if (shadowMap_.desc().width != n) {
+    shadowMap_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, n, n, 1, 1}, "clouds.shadowMap");
+    shadowGate_.invalidate();
+  }
+  const float planetRadius = in.planetRadius;
+  const float rIn = planetRadius + settings_.baseAltitude, rOut = planetRadius + settings_.topAltitude;
+  shadowGate_.setGeometry(planetRadius, rOut, settings_.windSpeed, 0.5f * (rIn + rOut));
+  const float texel = 2.0f * shadowFrame(in.towardSun, planetRadius).extent / static_cast<float>(n);
+  const bool rebuild = shadowGate_.update({in.towardSun, in.time}, 0.5f * texel);
+  frameUniforms(in);
   struct ShadowData {
     rg::TextureHandle map;
     rg::BufferHandle params;
   };
+  const auto params = importParams(g);
+  const auto map = g.importTexture("clouds.shadowMap", shadowMap_.desc(), shadowMap_.id());
+  if (!rebuild) // last build's map: the gate bounds how far its shadows are off
+    return CloudShadowData{map, params};
   const auto base = g.importTexture("clouds.baseNoise", baseNoise_.desc(), baseNoise_.id());
   const auto detail = g.importTexture("clouds.detailNoise", detailNoise_.desc(), detailNoise_.id());
-  const auto params = importParams(g);
   const auto& d = g.addPass<ShadowData>(
       "Clouds.shadowMap",
       [&](rg::PassBuilder& b, ShadowData& data) {
         b.read(base, rg::Usage::Sampled);
         b.read(detail, rg::Usage::Sampled);
         data.params = b.read(params, rg::Usage::Uniform);
-        // Every texel is written, so the map needs no clear.
-        const auto created = b.create("clouds.shadowMap", {GL_TEXTURE_2D, GL_RGBA16F, n, n, 1, 1});
-        data.map = b.write(created, rg::Usage::StorageWrite);
+        data.map = b.write(map, rg::Usage::StorageWrite); // every texel is written: no clear
       },
       [this](const ShadowData& data, rg::PassResources& res) {
         dispatchShadowMap(res.texture(data.map), res.desc(data.map).width);
@@ -160,7 +178,7 @@ rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, r
                                     glm::ivec2 renderSize) {
   if (!in.clouds)
     return hdr;
-  updateUniforms(in.time, in.planetRadius, in.towardSun);
+  frameUniforms(in);
   AtmosphereLutData luts;
   if (skyLuts) {
     luts = *skyLuts;

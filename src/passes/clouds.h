@@ -10,6 +10,7 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "passes/cloud_layout.h"
+#include "passes/cloud_shadow_gate.h"
 #include "passes/clouds_shell.h"
 #include "passes/frame_inputs.h"
 #include "passes/render_data.h"
@@ -68,6 +69,9 @@ public:
 
   // Before the lighting: Clouds.shadowMap, returning the map and parameter block the deferred
   // lighting samples. Nothing (nullopt) when in.clouds is false or quality.shadowMapSize is 0.
+  // The map persists across frames and the pass runs only when CloudShadowGate says the shadows
+  // moved by more than half a map texel since the last build (or the settings or size changed);
+  // otherwise the lighting samples the last map through the frame it was built with.
   std::optional<CloudShadowData> addShadowPass(render_graph::RenderGraph& g, const FrameInputs& in);
   // After the lighting: Clouds.march (reads depth and the sky pass's LUTs; null skyLuts: no sky pass
   // this frame, the atmosphere's last-built LUTs) + Clouds.composite over hdr; returns the renamed
@@ -79,7 +83,11 @@ public:
   // Immediate GL (tests, benchmarks). updateUniforms fills and uploads the parameter block for a
   // frame; the dispatches bind it, the view block (binding 0) must be bound by the caller, and
   // callers issue their own barriers.
-  void updateUniforms(float time, float planetRadius, glm::vec3 towardSun);
+  void updateUniforms(float time, float planetRadius, glm::vec3 towardSun) {
+    updateUniforms(time, planetRadius, towardSun, towardSun);
+  }
+  // shadowSun: the sun the shadow map was (or is being) built for, which sets its frame.
+  void updateUniforms(float time, float planetRadius, glm::vec3 towardSun, glm::vec3 shadowSun);
   void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize, GLuint skyView) const;
   void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize) const; // atmosphere's sky view
   void dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const;
@@ -94,10 +102,11 @@ public:
   void setSettings(const CloudSettings& s);
   GLuint baseNoise() const { return baseNoise_.id(); }
   GLuint detailNoise() const { return detailNoise_.id(); }
+  int shadowMapBuilds() const { return shadowGate_.builds(); }
 
 private:
   void bindCommon() const;
-  void prepareFrame(const FrameInputs& in);
+  void frameUniforms(const FrameInputs& in);
   render_graph::BufferHandle importParams(render_graph::RenderGraph& g) const;
 
   CloudSettings settings_;
@@ -106,6 +115,8 @@ private:
   gl::Texture baseNoise_, detailNoise_;
   gl::Buffer ubo_;
   CloudUniforms uniforms_{};
+  gl::Texture shadowMap_; // persistent: rebuilt only when shadowGate_ says so
+  CloudShadowGate shadowGate_;
 };
 
 } // namespace terranaut::passes

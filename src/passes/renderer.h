@@ -114,6 +114,7 @@ public:
   Gtao* gtao() { return gtao_.get(); }
   Bloom* bloom() { return bloom_.get(); }
   PlanetClouds* clouds() { return clouds_.get(); }
+  const PlanetClouds* clouds() const { return clouds_.get(); }
   Atmosphere* atmosphere() { return atmosphere_.get(); }
   DynamicSky* dynamicSky() { return sky_.get(); }
 

@@ -1,10 +1,11 @@
 // Cloud shadows: the sun-view frame and the Beer shadow texel on the CPU, the shadow map on the GPU
-// (shadow and clear sky, moving with the wind), and the deferred lighting darkening the lit ground
-// under it through the renderer.
+// (shadow and clear sky, moving with the wind), the deferred lighting darkening the lit ground
+// under it through the renderer, and the rebuild gate (CloudShadowGate) on the CPU and in the frame.
 #include "common/gl_test_context.h"
 #include "gl/debug_output.h"
 #include "lighting_scene.h"
 #include "passes/atmosphere.h"
+#include "passes/cloud_shadow_gate.h"
 #include "passes/clouds.h"
 #include "passes/clouds_shell.h"
 #include "passes/render_data.h"
@@ -134,6 +135,99 @@ TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
     }
   EXPECT_GT(darker, before.rgba.size() / 4 / 50) << "no visible cloud shadow";
   EXPECT_EQ(brighter, 0u);
+  EXPECT_NO_GL_ERRORS();
+}
+
+// The bound: the sun's rotation times the tangent ray from the ground to the shell top, plus the
+// wind drift at the shell top; the gate fires only past maxShift, and always after invalidate().
+TEST(CloudShadow, GateRebuildsOnlyWhenTheShadowsMovedPastTheTolerance) {
+  CloudShadowGate gate;
+  const float ground = 20.0f, top = 42.0f, mid = 40.0f, wind = 0.35f;
+  gate.setGeometry(ground, top, wind, mid);
+  const float reach = std::sqrt(top * top - ground * ground), windRate = wind * top / mid;
+  const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 0.9f, 0.1f));
+  const glm::vec3 axis = glm::normalize(glm::cross(sun, glm::vec3(1, 0, 0)));
+  const auto rotated = [&](float angle) {
+    return glm::normalize(sun * std::cos(angle) + glm::cross(axis, sun) * std::sin(angle));
+  };
+  EXPECT_NEAR(gate.shift({sun, 0.0f}, {rotated(0.01f), 0.0f}), reach * 0.01f, 1e-4f);
+  EXPECT_NEAR(gate.shift({sun, 0.0f}, {sun, 2.0f}), windRate * 2.0f, 1e-5f);
+  EXPECT_NEAR(gate.shift({sun, 3.0f}, {rotated(0.01f), 1.0f}), reach * 0.01f + windRate * 2.0f, 1e-4f);
+
+  const float tol = 0.6f;
+  EXPECT_TRUE(gate.update({sun, 0.0f}, tol));  // first use
+  EXPECT_FALSE(gate.update({sun, 0.0f}, tol)); // nothing changed
+  const float quietTime = 0.9f * tol / windRate, quietAngle = 0.9f * tol / reach;
+  EXPECT_FALSE(gate.update({sun, quietTime}, tol));
+  EXPECT_FALSE(gate.update({rotated(quietAngle), 0.0f}, tol));
+  EXPECT_EQ(gate.builds(), 1);
+  // Drift is measured from the last build, not from the last frame: small steps add up.
+  float t = 0.0f;
+  int frames = 0;
+  while (!gate.update({sun, t += 1.0f / 60.0f}, tol))
+    ++frames;
+  EXPECT_NEAR(static_cast<float>(frames + 1) / 60.0f, tol / windRate, 1.0f / 60.0f);
+  EXPECT_EQ(gate.built().time, t);
+  EXPECT_TRUE(gate.update({rotated(1.1f * tol / reach), t}, tol));
+  EXPECT_FALSE(gate.update({rotated(1.1f * tol / reach), t}, tol));
+  gate.invalidate();
+  EXPECT_TRUE(gate.update({rotated(1.1f * tol / reach), t}, tol));
+  gate.setGeometry(ground, top + 1.0f, wind, mid); // another shell: the old map is wrong
+  EXPECT_TRUE(gate.update({rotated(1.1f * tol / reach), t}, tol));
+  gate.setGeometry(ground, top + 1.0f, wind, mid); // the same one again: nothing to do
+  EXPECT_FALSE(gate.update({rotated(1.1f * tol / reach), t}, tol));
+  EXPECT_EQ(gate.builds(), 5);
+}
+
+bool ranShadowMap(const Renderer& r) {
+  const auto order = r.lastExecutionOrder();
+  return std::find(order.begin(), order.end(), "Clouds.shadowMap") != order.end();
+}
+
+// Through the renderer: the map is built on the first frame and kept while sun and time stand
+// still (the image is then the same as with a fresh build), kept across a small sun step, and
+// rebuilt when the sun or the wind moved the shadows past half a texel, or the settings changed.
+TEST(CloudShadow, RendererRebuildsTheMapOnlyWhenItsInputsMovedEnough) {
+  REQUIRE_GL();
+  RendererOptions o = testing::LightingScene::makeOptions();
+  o.features.sky = true;
+  o.features.clouds = true;
+  o.clouds.coverage = 0.7f;
+  testing::LightingScene s(testing::kSceneSize, o);
+  s.inputs.taa = false; // frames compared exactly: no history
+  PlanetClouds& clouds = *s.renderer.clouds();
+  s.render();
+  EXPECT_TRUE(ranShadowMap(s.renderer));
+  EXPECT_EQ(clouds.shadowMapBuilds(), 1);
+  --s.inputs.frame;
+  const app::Image kept = s.render();
+  EXPECT_FALSE(ranShadowMap(s.renderer));
+  clouds.setSettings(clouds.settings()); // forces a build from the same inputs
+  --s.inputs.frame;
+  const app::Image rebuilt = s.render();
+  EXPECT_TRUE(ranShadowMap(s.renderer));
+  EXPECT_EQ(kept.rgba, rebuilt.rgba) << "the kept map differs from a fresh one with the same inputs";
+
+  const int n = clouds.settings().quality.shadowMapSize;
+  const CloudShadowFrame f = clouds.shadowFrame(s.inputs.towardSun, kRadius);
+  const float halfTexel = f.extent / static_cast<float>(n);
+  const float rTop = kRadius + clouds.settings().topAltitude;
+  const float reach = std::sqrt(rTop * rTop - kRadius * kRadius);
+  const glm::vec3 sun0 = s.inputs.towardSun;
+  const auto turnSun = [&](float angle) {
+    const glm::vec3 axis = glm::normalize(glm::cross(sun0, glm::vec3(0, 0, 1)));
+    s.inputs.towardSun = glm::normalize(sun0 * std::cos(angle) + glm::cross(axis, sun0) * std::sin(angle));
+  };
+  turnSun(0.5f * halfTexel / reach);
+  s.render();
+  EXPECT_FALSE(ranShadowMap(s.renderer)) << "a sun step under the tolerance rebuilt the map";
+  turnSun(1.5f * halfTexel / reach);
+  s.render();
+  EXPECT_TRUE(ranShadowMap(s.renderer));
+  s.inputs.time += 3.0f * halfTexel / clouds.settings().windSpeed; // the wind alone
+  s.render();
+  EXPECT_TRUE(ranShadowMap(s.renderer));
+  EXPECT_EQ(clouds.shadowMapBuilds(), 4);
   EXPECT_NO_GL_ERRORS();
 }
 
