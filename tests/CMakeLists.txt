@@ -43,17 +43,17 @@ if(BENCH_SOURCES)
 endif()
 
 # --- astronaut: glTF loader over the broken-file corpus under ASan + UBSan (owner: astronaut) ----
-file(GLOB ASTRONAUT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/astronaut/*.cpp ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
-add_executable(gltf_corpus_sanitized ${ASTRONAUT_LOADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/astronaut/corpus/corpus_main.cpp)
-target_include_directories(gltf_corpus_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(gltf_corpus_sanitized PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
-target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS})
-terranaut_sanitize(gltf_corpus_sanitized PRIVATE)
-target_link_libraries(gltf_corpus_sanitized PRIVATE TinyGLTF::TinyGLTF glm::glm PkgConfig::STB)
-file(GLOB ASTRONAUT_GOOD_MODELS ${CMAKE_SOURCE_DIR}/tests/data/gltf/*.gltf)
-add_test(NAME gltf_corpus_sanitized
-  COMMAND gltf_corpus_sanitized ${CMAKE_SOURCE_DIR}/tests/data/gltf_broken ${ASTRONAUT_GOOD_MODELS} ${CMAKE_SOURCE_DIR}/assets/astronaut.glb
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Built in the sanitized build only (build-asan/, where terranaut_core already is ASan + UBSan code):
+# tools/sanitized-e2e.sh runs it, so the normal build does not compile the loader a second time.
+if(TERRANAUT_SANITIZE)
+  add_executable(gltf_corpus_sanitized ${CMAKE_CURRENT_SOURCE_DIR}/astronaut/corpus/corpus_main.cpp)
+  target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS})
+  target_link_libraries(gltf_corpus_sanitized PRIVATE terranaut_core)
+  file(GLOB ASTRONAUT_GOOD_MODELS ${CMAKE_SOURCE_DIR}/tests/data/gltf/*.gltf)
+  add_test(NAME gltf_corpus_sanitized
+    COMMAND gltf_corpus_sanitized ${CMAKE_SOURCE_DIR}/tests/data/gltf_broken ${ASTRONAUT_GOOD_MODELS} ${CMAKE_SOURCE_DIR}/assets/astronaut.glb
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
 # --- end astronaut block ----------------------------------------------------------------------------
 
 # --- game feel: scripted playtest sessions over seeds 1-20, goal thresholds (owner: issue 16) -------

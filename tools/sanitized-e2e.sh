@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The game's scripted end-to-end sessions under AddressSanitizer + UndefinedBehaviorSanitizer +
-# LeakSanitizer (issue 17): builds the game and the soak test in build-asan/ (-DTERRANAUT_SANITIZE=ON,
-# -O1), then runs each session below at a tiny size and fails on any sanitizer report, a leak, or an
-# exit code other than the one expected. Last, the soak test (tests/app/soak_test.cpp) under LSan.
+# LeakSanitizer (issue 17): builds the game, the soak test and the glTF corpus driver in build-asan/
+# (-DTERRANAUT_SANITIZE=ON, -O1), then runs each session below at a tiny size and fails on any
+# sanitizer report, a leak, or an exit code other than the one expected. Then the glTF loader over the
+# broken-file corpus (tests/astronaut/corpus/) and, last, the soak test (tests/app/soak_test.cpp) under LSan.
 #   tools/sanitized-e2e.sh                 what CI runs (tools/test.sh), a few minutes
 #   SOAK_FRAMES=10000 tools/sanitized-e2e.sh   the long soak under LSan (README: Reliability)
 # Leaks inside the GL driver (Mesa's compiler caches live until exit) are suppressed by library name
@@ -11,9 +12,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ASAN_BUILD:-$root/build-asan}
 size=96x54
+# -g1: line tables and function names, all a sanitizer report prints (file:line of every frame), and
+# about a quarter less compile time than full -g (no variable or type information).
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTERRANAUT_SANITIZE=ON -DTERRANAUT_WERROR=ON \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target terranaut soak_sanitized
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
+cmake --build "$build" -j"$(nproc)" --target terranaut soak_sanitized gltf_corpus_sanitized
 
 bin=$build/terranaut
 out=$build/sanitized-e2e
@@ -31,24 +34,32 @@ dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 [[ -f $dri ]] && preload=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$dri")
 failures=0 n=0
 
-# run NAME EXPECTED_RC ARGS...: one session; its stderr is kept in $out/NAME.err.
-run() {
+# check NAME EXPECTED_RC COMMAND...: one run (under the driver preload); its stdout and stderr are kept
+# in $out/NAME.out and $out/NAME.err. It fails on another exit code or any sanitizer report.
+check() {
   local name=$1 want=$2
   shift 2
   n=$((n + 1))
   local start=$SECONDS rc=0
-  (cd "$root" && "${preload[@]}" "$bin" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
+  (cd "$root" && "${preload[@]}" "$@") >"$out/$name.out" 2>"$out/$name.err" || rc=$?
   local report=""
   if grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer" "$out/$name.err"; then
     report=" (sanitizer report)"
   fi
   if [[ $rc -ne $want || -n $report ]]; then
     failures=$((failures + 1))
-    echo "sanitized-e2e: FAIL $name: exit $rc, expected $want$report; stderr ($out/$name.err):" >&2
+    echo "sanitized-e2e: FAIL $name: exit $rc, expected $want$report; stderr ($out/$name.err), end of stdout:" >&2
     head -40 "$out/$name.err" >&2
+    tail -n 20 "$out/$name.out" >&2
   else
     echo "sanitized-e2e: ok   $name ($((SECONDS - start)) s)"
   fi
+}
+# run NAME EXPECTED_RC ARGS...: one game session.
+run() {
+  local name=$1 want=$2
+  shift 2
+  check "$name" "$want" "$bin" "$@"
 }
 
 common=(--headless --size "$size" --grid 32)
@@ -78,17 +89,12 @@ run bad_script 3 "${common[@]}" --backend egl --script "$out/bad_script.txt"
 run bad_model 3 --headless --size "$size" --backend egl --frames 2 --view-model tests/data/gltf_broken/accessor_out_of_range.gltf
 run bad_flags 2 --size 0x0
 
+# The glTF loader over the broken-file corpus (a clean error for each) and the good models.
+check gltf_corpus 0 "$build/tests/gltf_corpus_sanitized" tests/data/gltf_broken "$root"/tests/data/gltf/*.gltf \
+  assets/astronaut.glb
 # The soak under LSan: live GL objects back to baseline, no GL error, no leak at exit.
-n=$((n + 1))
-start=$SECONDS
-if TERRANAUT_SOAK_FRAMES=${SOAK_FRAMES:-900} TERRANAUT_BIN=$bin "${preload[@]}" "$build/tests/soak_sanitized" --gtest_filter='Soak.*' \
-  >"$out/soak.out" 2>"$out/soak.err"; then
-  echo "sanitized-e2e: ok   soak, ${SOAK_FRAMES:-900} frames ($((SECONDS - start)) s)"
-else
-  failures=$((failures + 1))
-  echo "sanitized-e2e: FAIL soak ($out/soak.out, $out/soak.err):" >&2
-  tail -n 40 "$out/soak.out" "$out/soak.err" >&2
-fi
+check soak 0 env TERRANAUT_SOAK_FRAMES="${SOAK_FRAMES:-900}" TERRANAUT_BIN="$bin" "$build/tests/soak_sanitized" \
+  --gtest_filter='Soak.*'
 
 if ((failures)); then
   echo "sanitized-e2e: $failures of $n sessions failed" >&2
