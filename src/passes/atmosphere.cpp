@@ -91,6 +91,16 @@ void Atmosphere::bindShared(GLuint skyView) const {
   glBindTextureUnit(slots::kSkyViewLut, skyView);
 }
 
+// The LUT passes declare only the LUTs they read: the block, the transmittance LUT (0 while it is being
+// written) and nothing at the multiple-scattering and sky-view units, whose textures are graph
+// resources these passes do not read (the bind check, src/render_graph/bind_check.h, holds them to it).
+void Atmosphere::bindLutInputs(GLuint transmittance) const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kAtmosphereBlock, ubo_.id());
+  glBindTextureUnit(slots::kTransmittanceLut, transmittance);
+  glBindTextureUnit(slots::kMultiScatLut, 0);
+  glBindTextureUnit(slots::kSkyViewLut, 0);
+}
+
 // Immediate form (DynamicSky's bake, tests, benchmarks): the same two passes through a graph of
 // their own, whose closing barrier makes the LUTs visible to whatever samples them next.
 void Atmosphere::updateLutsIfDirty() {
@@ -123,7 +133,7 @@ void Atmosphere::addLutPasses(rg::RenderGraph& g, rg::TextureHandle& trans, rg::
       [this](const TransData&, rg::PassResources&) {
         if (!dirty_)
           return;
-        bindShared(skyView_.id());
+        bindLutInputs(0);
         transmittanceProg_.use();
         glBindImageTexture(slots::kOutImage, transmittance_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         transmittanceProg_.dispatchCovering(kTransmittanceW, kTransmittanceH);
@@ -143,7 +153,7 @@ void Atmosphere::addLutPasses(rg::RenderGraph& g, rg::TextureHandle& trans, rg::
       [this](const MsData&, rg::PassResources&) {
         if (!dirty_)
           return;
-        bindShared(skyView_.id());
+        bindLutInputs(transmittance_.id());
         multiScatProg_.use();
         glBindImageTexture(slots::kOutImage, multiScat_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         multiScatProg_.dispatchCovering(kMultiScatSize, kMultiScatSize);
@@ -225,6 +235,7 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
       "Sky",
       [&](rg::PassBuilder& b, SkyData& d) {
         b.read(trans, rg::Usage::Sampled);
+        b.read(ms, rg::Usage::Sampled); // bound by bindShared
         d.skyView = b.read(skyView, rg::Usage::Sampled);
         d.depth = b.read(depth, rg::Usage::Sampled);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite);

@@ -79,6 +79,7 @@ public:
   void dispatchAerial(GLuint hdr, GLuint depth, int width, int height) const;
   // Binds the atmosphere block (binding 2) and LUTs (units 0, 1 and skyView at 2).
   void bindShared(GLuint skyView) const;
+  void bindLutInputs(GLuint transmittance) const; // the LUT passes: block + transmittance only
 
   GLuint transmittanceLut() const { return transmittance_.id(); }
   GLuint multiScatLut() const { return multiScat_.id(); }

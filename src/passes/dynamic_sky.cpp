@@ -120,6 +120,7 @@ void DynamicSky::addPanoramaPasses(rg::RenderGraph& g, rg::TextureHandle pano, g
       "DynamicSky.panorama",
       [&](rg::PassBuilder& b, One& d) {
         b.read(trans, rg::Usage::Sampled);
+        b.read(ms, rg::Usage::Sampled); // bound by bindShared (the bind check holds passes to it)
         b.read(view.t, rg::Usage::Sampled);
         d.t = b.write(pano, rg::Usage::StorageWrite, rg::Subresource::mip(0));
       },

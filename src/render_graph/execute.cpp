@@ -1,6 +1,9 @@
-// RenderGraph::execute(): barriers, debug group, CPU and GPU timing around each surviving pass, then
-// the imported objects' outstanding hazards handed to the runtime for the next graph.
+// RenderGraph::execute(): barriers, debug group, bind check, CPU and GPU timing around each surviving pass,
+// then the imported objects' outstanding hazards handed to the runtime for the next graph.
+#include "render_graph/bind_check.h"
 #include "render_graph/render_graph.h"
+
+#include <optional>
 
 #include <chrono>
 
@@ -29,6 +32,9 @@ void RenderGraph::execute() {
   const TimingMode mode = runtime_.timing();
   const bool gpuQueries = mode == TimingMode::GpuQueries && backend.supportsTimestamps();
   const int frameStats = stats.indexOf(GraphRuntime::kFrameStatsName);
+  const bool guard = runtime_.bindGuard();
+  const std::vector<std::uint64_t> graphNames =
+      guard ? PassBindCheck::frameNames(*this) : std::vector<std::uint64_t>{};
 
   backend.beginFrame();
   if (gpuQueries)
@@ -49,7 +55,12 @@ void RenderGraph::execute() {
 
     PassResources resources(*this, pi);
     const Clock::time_point t0 = Clock::now();
-    p.callback->run(resources);
+    {
+      std::optional<PassBindCheck> check;
+      if (guard)
+        check.emplace(*this, pi, graphNames);
+      p.callback->run(resources);
+    }
     const Clock::time_point t1 = Clock::now();
 
     if (mode == TimingMode::FinishCpu) {

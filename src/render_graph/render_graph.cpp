@@ -15,7 +15,7 @@ const char* kindName(ResourceKind k) {
 
 GraphRuntime::GraphRuntime(Backend& backend, RuntimeOptions options)
     : backend_(backend), pool_(backend, options.poolMaxIdleFrames), timers_(backend, options.timerFrames),
-      stats_(options.statsHistory), timing_(options.timing) {}
+      stats_(options.statsHistory), timing_(options.timing), bindGuard_(options.bindGuard) {}
 
 const std::vector<CarriedHazard>* GraphRuntime::carried(ResourceKind kind, std::uint32_t id) const {
   auto it = carried_.find(key(kind, id));

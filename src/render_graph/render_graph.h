@@ -29,11 +29,15 @@ enum class TimingMode {
   FinishCpu,  // glFinish around each pass and wall-clock it: for llvmpipe, whose timer queries lie
 };
 
+// $TERRANAUT_GRAPH_GUARD set and not "0": every pass runs under the bind check (bind_check.h).
+bool bindGuardFromEnv();
+
 struct RuntimeOptions {
   TimingMode timing = TimingMode::GpuQueries;
   int timerFrames = 4;       // frames in flight in the timer ring
   int poolMaxIdleFrames = 3; // pooled objects unused this long are freed
   std::size_t statsHistory = 512;
+  bool bindGuard = bindGuardFromEnv(); // fail a pass that binds a graph resource it did not declare
 };
 
 // What one mip level of an imported texture (or an imported buffer) still had outstanding when the
@@ -63,6 +67,8 @@ public:
   GpuTimerRing& timers() { return timers_; }
   TimingMode timing() const { return timing_; }
   void setTimingMode(TimingMode mode) { timing_ = mode; }
+  bool bindGuard() const { return bindGuard_; }
+  void setBindGuard(bool on) { bindGuard_ = on; }
   std::uint64_t framesExecuted() const { return frames_; }
   void countFrame() { ++frames_; }
 
@@ -85,10 +91,12 @@ private:
   GpuTimerRing timers_;
   PassStatsTable stats_;
   TimingMode timing_;
+  bool bindGuard_;
   std::uint64_t frames_ = 0;
 };
 
 class RenderGraph;
+class PassBindCheck;
 
 // Handed to execute lambdas: resolves the pass's declared handles to GL names and descs.
 class PassResources {
@@ -178,6 +186,7 @@ public:
 private:
   friend class PassBuilder;
   friend class PassResources;
+  friend class PassBindCheck;
 
   struct PassCallback {
     virtual ~PassCallback() = default;
