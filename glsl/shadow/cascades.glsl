@@ -15,6 +15,11 @@ layout(std140, binding = SHADOW_BLOCK) uniform ShadowBlock {
 #ifndef SHADOW_PCF_SIDE
 #define SHADOW_PCF_SIDE 4
 #endif
+// Most cascades the preset draws (src/passes/quality.h). With one there is no blend band: llvmpipe
+// runs both sides of every branch, so the second lookup must be compiled out, not skipped.
+#ifndef SHADOW_CASCADE_COUNT
+#define SHADOW_CASCADE_COUNT 4
+#endif
 
 // Cascade index for a view distance, or 4 beyond the last active cascade.
 int cascadeIndex(float viewDist) {
@@ -53,6 +58,7 @@ float shadowVisibility(sampler2DArrayShadow shadowMap, vec3 worldPos, vec3 n, fl
   int c = cascadeIndex(viewDist);
   if (c >= 4) return 1.0;
   float vis = pcfCascade(shadowMap, c, worldPos, n);
+#if SHADOW_CASCADE_COUNT > 1
   float start = c == 0 ? 0.0 : uSplitFar[c - 1];
   float band = (uSplitFar[c] - start) * uShadowParams.y;
   float t = (viewDist - (uSplitFar[c] - band)) / band;
@@ -60,6 +66,7 @@ float shadowVisibility(sampler2DArrayShadow shadowMap, vec3 worldPos, vec3 n, fl
     float next = c < int(uShadowParams.w) - 1 ? pcfCascade(shadowMap, c + 1, worldPos, n) : 1.0;
     vis = mix(vis, next, clamp(t, 0.0, 1.0));
   }
+#endif
   return vis;
 }
 #endif

@@ -60,6 +60,8 @@ GameScene::GameScene(const SceneContext& ctx)
     shadowRes *= 2;
   ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
   ro.cascades.count = quality_.shadowCascades;
+  if (quality_.shadowWorldFit)
+    ro.cascades.worldRadius = planet::kPlanetRadius + planet::kShadowBoundAltitude;
   ro.shadowPcfSide = quality_.shadowPcfSide;
   // llvmpipe's timer queries are garbage: time with glFinish there, and only when benchmarking.
   ro.timing = !software_ ? render_graph::TimingMode::GpuQueries

@@ -54,9 +54,16 @@ std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm
           radius = std::max(radius, glm::length(corner - centre));
         }
     radius = std::ceil(radius * 16.0f) / 16.0f;
+    // The slice's sphere can hold far more than the world (the far slices of a small planet): the
+    // world's own sphere then bounds every receiver the slice can see, whatever the camera does.
+    glm::vec3 boxCentre = centre;
+    if (params.worldRadius > 0.0f && params.worldRadius < radius) {
+      boxCentre = glm::vec3(0.0f);
+      radius = params.worldRadius;
+    }
 
     const float back = radius + params.casterMargin;
-    const glm::mat4 view = glm::lookAt(centre + l * back, centre, ref);
+    const glm::mat4 view = glm::lookAt(boxCentre + l * back, boxCentre, ref);
     glm::mat4 proj = glm::ortho(-radius, radius, -radius, radius, 0.0f, back + radius);
     glm::mat4 vp = proj * view;
     // Snap the light-space origin to whole texels: a world point then always lands on the same
@@ -68,7 +75,7 @@ std::array<Cascade, kCascadeCount> computeCascades(const CascadeCamera& cam, glm
     proj[3][0] += (snapped.x - o.x) / half;
     proj[3][1] += (snapped.y - o.y) / half;
     c.viewProj = proj * view;
-    c.sphereCenter = centre;
+    c.sphereCenter = boxCentre;
     c.sphereRadius = radius;
     c.texelWorld = 2.0f * radius / static_cast<float>(params.resolution);
   }

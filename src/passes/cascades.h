@@ -16,6 +16,10 @@ struct CascadeParams {
   int resolution = 1024;      // texels per side of a cascade layer
   float casterMargin = 80.0f; // extra depth toward the sun so off-slice casters (the planet) still cast
   int count = kCascadeCount;  // active cascades (quality presets): the same distance in fewer slices
+  // > 0: every shadow caster and receiver lies within this radius of the world origin (the planet's
+  // bound). A cascade whose slice sphere is larger uses this sphere instead: it covers all the
+  // geometry with smaller texels, and a fixed world box does not move with the camera at all.
+  float worldRadius = 0.0f;
 };
 
 struct CascadeCamera {

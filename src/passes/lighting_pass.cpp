@@ -58,17 +58,19 @@ gl::Texture makeNoCloudShadow() {
 } // namespace
 
 namespace {
-std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut) {
-  std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide)};
+std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount) {
+  std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide),
+                             "SHADOW_CASCADE_COUNT " + std::to_string(cascadeCount)};
   if (aerialLut)
     d.emplace_back("AERIAL_LUT");
   return d;
 }
 } // namespace
 
-DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut)
-    : program_(
-          gl::Program::compute(loader, "lighting/deferred.comp.glsl", lightingDefines(pcfSide, aerialLut))),
+DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut,
+                                           int cascadeCount)
+    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
+                                    lightingDefines(pcfSide, aerialLut, cascadeCount))),
       aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
       fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),

@@ -40,7 +40,9 @@ class DeferredLightingPass {
 public:
   // pcfSide: shadow PCF kernel side (4 = 16 taps, 2 = 4 taps; glsl/shadow/cascades.glsl).
   // aerialLut: the program applies Params::aerial (the low preset's froxel aerial perspective).
-  explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4, bool aerialLut = false);
+  // cascadeCount: the most cascades the frame draws; 1 compiles the cascade blend band out.
+  explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4, bool aerialLut = false,
+                                int cascadeCount = 4);
   void setIbl(const IblTextures& ibl) { ibl_ = ibl; }
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;

@@ -11,8 +11,11 @@ QualitySettings qualitySettings(Quality q) {
   s.quality = q;
   switch (q) {
   case Quality::Low:
-    // Shadows: two cascades over the same distance and a 2x2 bilinear kernel (3x3-texel footprint).
-    s.shadowCascades = 2;
+    // Shadows: one cascade over the planet's bounding sphere and a 2x2 bilinear kernel (3x3-texel
+    // footprint). Two frustum cascades spent half the shadow cost on the far one, which covered a few
+    // percent of the pixels; the planet's sphere (radius ~33) has texels 1.4x the old near cascade's.
+    s.shadowCascades = 1;
+    s.shadowWorldFit = true;
     s.shadowPcfSide = 2;
     s.shadowResolutionCap = 1024;
     // GTAO stays off: even at 1 direction x 4 steps its three passes cost ~9 ms of a 200 ms loaded
@@ -82,8 +85,9 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
   char buf[160];
   std::vector<std::string> out;
   const int pcf = s.shadowPcfSide * s.shadowPcfSide;
-  std::snprintf(buf, sizeof buf, "Shadows: %d cascade%s, %d-tap PCF, up to %d px", s.shadowCascades,
-                s.shadowCascades == 1 ? "" : "s", pcf, s.shadowResolutionCap);
+  std::snprintf(buf, sizeof buf, "Shadows: %d cascade%s%s, %d-tap PCF, up to %d px", s.shadowCascades,
+                s.shadowCascades == 1 ? "" : "s", s.shadowWorldFit ? " fitted to the planet" : "", pcf,
+                s.shadowResolutionCap);
   out.emplace_back(buf);
   if (s.gtao)
     std::snprintf(buf, sizeof buf, "GTAO: half res, %d direction%s x %d steps", s.gtaoSettings.slices,

@@ -25,6 +25,9 @@ struct QualitySettings {
   int shadowCascades = 4; // 1..kCascadeCount active cascades over the same shadow distance
   int shadowPcfSide = 4;  // taps per side of the PCF kernel (4 = 16 bilinear taps, 2 = 4 taps)
   int shadowResolutionCap = 2048;
+  // One cascade over the whole world's bounding sphere (CascadeParams::worldRadius) instead of the
+  // camera's frustum slices: on the small planet that sphere is smaller than any far slice's.
+  bool shadowWorldFit = false;
   bool gtao = true; // off: the lighting reads a 1x1 white AO
   GtaoSettings gtaoSettings;
   BloomSettings bloom;

@@ -19,6 +19,9 @@ namespace terranaut::planet {
 inline constexpr float kIslandShellInnerAltitude = 6.0f;
 inline constexpr float kIslandShellOuterAltitude = 10.0f;
 inline constexpr float kTerrainTopAltitude = 10.5f; // highest generated ground (tests check it)
+// Radius that bounds every generated shadow caster and receiver: the highest ground plus the
+// astronaut standing on it (1.7) and a margin (the low preset's planet-fitted shadow map).
+inline constexpr float kShadowBoundAltitude = kTerrainTopAltitude + 2.5f;
 
 // The orbit camera (src/game/orbit_camera.cpp) pulls in so that it stays at or below this altitude.
 // Standing on an island top (+10.2, head +11.7) the default framing (7 units, pitch 0.5) still

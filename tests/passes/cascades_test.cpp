@@ -79,5 +79,44 @@ TEST(Cascades, SizeDoesNotChangeWhenTheCameraTurns) {
   }
 }
 
+// worldRadius (the low preset's planet fit): a slice sphere larger than the world's gives way to the
+// world's sphere at the origin, which then covers every point of the world wherever the camera is and
+// wherever it looks; a slice sphere smaller than the world's is left as it was.
+TEST(Cascades, WorldFitCoversTheWholeWorldAndIgnoresTheCamera) {
+  CascadeParams p;
+  p.count = 1;
+  p.resolution = 512;
+  p.worldRadius = 33.0f;
+  const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 0.9f, 0.2f));
+  CascadeCamera cam = testCamera();
+  const Cascade a = computeCascades(cam, sun, p)[0];
+  cam.position = glm::vec3(-5.0f, 21.0f, 3.0f);
+  cam.forward = glm::normalize(glm::vec3(-0.7f, 0.1f, 0.4f));
+  const Cascade b = computeCascades(cam, sun, p)[0];
+  EXPECT_FLOAT_EQ(a.sphereRadius, 33.0f);
+  EXPECT_EQ(a.sphereCenter, glm::vec3(0.0f));
+  EXPECT_FLOAT_EQ(a.texelWorld, 66.0f / 512.0f);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      EXPECT_FLOAT_EQ(a.viewProj[i][j], b.viewProj[i][j]);
+  EXPECT_FLOAT_EQ(a.splitFar, p.shadowDistance); // every receiver selects it
+  // Points on the world's sphere, every direction: inside the light's box, depth in [0, 1].
+  for (float th = 0.0f; th < 6.3f; th += 0.3f)
+    for (float ph = -1.5f; ph <= 1.5f; ph += 0.3f) {
+      const glm::vec3 d(std::cos(ph) * std::cos(th), std::sin(ph), std::cos(ph) * std::sin(th));
+      const glm::vec4 clip = a.viewProj * glm::vec4(d * p.worldRadius, 1.0f);
+      EXPECT_LE(std::abs(clip.x), 1.0f + 1e-3f);
+      EXPECT_LE(std::abs(clip.y), 1.0f + 1e-3f);
+      EXPECT_GE(clip.z, 0.0f);
+      EXPECT_LE(clip.z, 1.0f);
+    }
+  // The near slice of four is smaller than the world: it keeps its own sphere on the view axis.
+  p.count = 4;
+  const auto four = computeCascades(cam, sun, p);
+  EXPECT_LT(four[0].sphereRadius, p.worldRadius);
+  EXPECT_NE(four[0].sphereCenter, glm::vec3(0.0f));
+  EXPECT_FLOAT_EQ(four[3].sphereRadius, p.worldRadius);
+}
+
 } // namespace
 } // namespace terranaut::passes
