@@ -47,7 +47,11 @@ void main() {
   vec2 mat = texelFetch(uMaterial, p, 0).rg;
   float rough = clamp(mat.r, 0.045, 1.0);
   float metal = mat.g;
+#ifdef WHITE_AO
+  float ao = 1.0; // no GTAO (the low preset): the bound AO map is 1x1 white, so skip the lookup
+#else
   float ao = texture(uAo, uv).r;
+#endif
 
   vec3 v = normalize(uCameraPos.xyz - pos);
   vec3 l = normalize(uTowardSun.xyz);

@@ -58,19 +58,21 @@ gl::Texture makeNoCloudShadow() {
 } // namespace
 
 namespace {
-std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount) {
+std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount, bool whiteAo) {
   std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide),
                              "SHADOW_CASCADE_COUNT " + std::to_string(cascadeCount)};
   if (aerialLut)
     d.emplace_back("AERIAL_LUT");
+  if (whiteAo)
+    d.emplace_back("WHITE_AO");
   return d;
 }
 } // namespace
 
 DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut,
-                                           int cascadeCount)
+                                           int cascadeCount, bool whiteAo)
     : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
-                                    lightingDefines(pcfSide, aerialLut, cascadeCount))),
+                                    lightingDefines(pcfSide, aerialLut, cascadeCount, whiteAo))),
       aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
       fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),

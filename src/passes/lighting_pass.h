@@ -41,8 +41,9 @@ public:
   // pcfSide: shadow PCF kernel side (4 = 16 taps, 2 = 4 taps; glsl/shadow/cascades.glsl).
   // aerialLut: the program applies Params::aerial (the low preset's froxel aerial perspective).
   // cascadeCount: the most cascades the frame draws; 1 compiles the cascade blend band out.
+  // whiteAo: the frame has no AO pass (AoData is the 1x1 white map); the program reads 1 instead.
   explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4, bool aerialLut = false,
-                                int cascadeCount = 4);
+                                int cascadeCount = 4, bool whiteAo = false);
   void setIbl(const IblTextures& ibl) { ibl_ = ibl; }
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;

@@ -53,7 +53,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"),
       whiteAo_(makeWhite("renderer.whiteAo")), shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
       lighting_(loader, options.shadowPcfSide, options.features.sky && options.atmosphereQuality.aerialLut,
-                options.cascades.count),
+                options.cascades.count, !options.features.gtao),
       exposure_(loader), gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
   auto progress = [&](float p, const char* label) {
