@@ -52,7 +52,7 @@ glm::mat3 cloudNoiseFrame(float time, float windSpeed, float windRadius) {
 CloudShadowFrame cloudShadowFrame(glm::vec3 towardSun, float extent, float planeDistance) {
   const glm::vec3 s = glm::normalize(towardSun);
   // The world axis least aligned with the sun: the basis never degenerates. Its switch rotates the
-  // square, which is harmless because the map is rebuilt every frame.
+  // square, which is harmless: the lighting looks the map up through the frame it was built with.
   const glm::vec3 a = glm::abs(s);
   const glm::vec3 ref = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
                         : a.y <= a.z             ? glm::vec3(0, 1, 0)
