@@ -47,8 +47,8 @@ file(GLOB ASTRONAUT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/ast
 add_executable(gltf_corpus_sanitized ${ASTRONAUT_LOADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/astronaut/corpus/corpus_main.cpp)
 target_include_directories(gltf_corpus_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(gltf_corpus_sanitized PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
-target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS} -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_link_options(gltf_corpus_sanitized PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
+target_compile_options(gltf_corpus_sanitized PRIVATE ${TERRANAUT_WARNINGS})
+terranaut_sanitize(gltf_corpus_sanitized PRIVATE)
 target_link_libraries(gltf_corpus_sanitized PRIVATE TinyGLTF::TinyGLTF glm::glm PkgConfig::STB)
 file(GLOB ASTRONAUT_GOOD_MODELS ${CMAKE_SOURCE_DIR}/tests/data/gltf/*.gltf)
 add_test(NAME gltf_corpus_sanitized
@@ -73,7 +73,9 @@ set_tests_properties(playtest_check_fails PROPERTIES TIMEOUT 120 LABELS game
 add_test(NAME smoke_scenes_egl
          COMMAND ${CMAKE_SOURCE_DIR}/tools/smoke-scenes --backends egl --bin $<TARGET_FILE:terranaut>
                  --imgdiff $<TARGET_FILE:imgdiff>)
-set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools)
+# COST: the longest test (~50 s) starts first, so ctest -j on a clean build (no timing data yet, CI)
+# does not leave it running alone at the end.
+set_tests_properties(smoke_scenes_egl PROPERTIES TIMEOUT 600 LABELS tools COST 50)
 
 # Binding slots are named (glsl/lib/slots.glsl + src/passes/slots.h): no literal unit in src/passes/
 # or a pass shader; the fixture proves the check can fail.
