@@ -389,6 +389,9 @@ static int runAppUnchecked(int argc, const char* const* argv) {
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "terranaut: out of memory running at %dx%d\n", size.x, size.y);
     rcode = kExitGl;
+  } catch (const std::exception& e) { // e.g. a render-graph error in a frame: one line, not terminate()
+    std::fprintf(stderr, "terranaut: frame failed: %s\n", e.what());
+    rcode = kExitGl;
   }
   scene.reset();
   return rcode;

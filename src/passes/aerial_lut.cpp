@@ -37,7 +37,7 @@ AerialLutData AerialLut::add(rg::RenderGraph& g, const Atmosphere& atmosphere, c
                     rg::Usage::StorageWrite);
       },
       [this, &atmosphere, maxDist](const Data& data, rg::PassResources& res) {
-        atmosphere.bindShared(atmosphere.skyViewLut());
+        atmosphere.bindShared(0, atmosphere.multiScatLut()); // no sky-view read
         program_.use();
         glUniform1f(program_.uniform("uMaxDist"), maxDist);
         gl::ScopedBindings bind;

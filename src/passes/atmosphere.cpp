@@ -84,10 +84,10 @@ void Atmosphere::setSkyViewInputs(glm::vec3 cameraPos, glm::vec3 towardSun) {
   skyViewGated_ = true;
 }
 
-void Atmosphere::bindShared(GLuint skyView) const {
+void Atmosphere::bindShared(GLuint skyView, GLuint multiScat) const {
   glBindBufferBase(GL_UNIFORM_BUFFER, slots::kAtmosphereBlock, ubo_.id());
   glBindTextureUnit(slots::kTransmittanceLut, transmittance_.id());
-  glBindTextureUnit(slots::kMultiScatLut, multiScat_.id());
+  glBindTextureUnit(slots::kMultiScatLut, multiScat);
   glBindTextureUnit(slots::kSkyViewLut, skyView);
 }
 
@@ -164,14 +164,14 @@ void Atmosphere::addLutPasses(rg::RenderGraph& g, rg::TextureHandle& trans, rg::
 }
 
 void Atmosphere::dispatchSkyViewFromViewBlock() const {
-  bindShared(0);
+  bindShared(0, multiScat_.id());
   skyViewProg_.use();
   glBindImageTexture(slots::kOutImage, skyView_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   skyViewProg_.dispatchCovering(kSkyViewW, kSkyViewH);
 }
 
 void Atmosphere::dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towardSun) const {
-  bindShared(0);
+  bindShared(0, multiScat_.id());
   skyViewBakeProg_.use();
   SkyBakeParams p;
   p.origin = origin;
@@ -184,9 +184,9 @@ void Atmosphere::dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towa
 }
 
 // The sky and the aerial perspective bind alike: shared LUTs, depth, HDR read-write.
-void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width,
-                                 int height) const {
-  bindShared(skyView_.id());
+void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height,
+                                 GLuint skyView) const {
+  bindShared(skyView, multiScat_.id());
   glBindTextureUnit(slots::kDepth, depth);
   prog.use();
   glBindImageTexture(slots::kOutImage, hdr, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
@@ -194,11 +194,11 @@ void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint dep
 }
 
 void Atmosphere::dispatchSky(GLuint hdr, GLuint depth, int width, int height) const {
-  dispatchOverHdr(skyProg_, hdr, depth, width, height);
+  dispatchOverHdr(skyProg_, hdr, depth, width, height, skyView_.id());
 }
 
 void Atmosphere::dispatchAerial(GLuint hdr, GLuint depth, int width, int height) const {
-  dispatchOverHdr(aerialProg_, hdr, depth, width, height);
+  dispatchOverHdr(aerialProg_, hdr, depth, width, height, 0); // no sky-view read
 }
 
 rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,

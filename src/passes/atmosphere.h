@@ -77,8 +77,9 @@ public:
   void dispatchSkyView(GLuint target, glm::vec3 origin, glm::vec3 towardSun) const; // 192x108 RGBA16F
   void dispatchSky(GLuint hdr, GLuint depth, int width, int height) const;
   void dispatchAerial(GLuint hdr, GLuint depth, int width, int height) const;
-  // Binds the atmosphere block (binding 2) and LUTs (units 0, 1 and skyView at 2).
-  void bindShared(GLuint skyView) const;
+  // Binds the atmosphere block, the transmittance LUT and the given multiple-scattering and sky-view
+  // LUTs (0 for one the caller's pass does not declare: the bind check, src/render_graph/bind_check.h).
+  void bindShared(GLuint skyView, GLuint multiScat) const;
   void bindLutInputs(GLuint transmittance) const; // the LUT passes: block + transmittance only
 
   GLuint transmittanceLut() const { return transmittance_.id(); }
@@ -90,7 +91,8 @@ public:
   int skyViewBuilds() const { return skyViewBuilds_; }
 
 private:
-  void dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height) const;
+  void dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint depth, int width, int height,
+                       GLuint skyView) const;
   // "AtmosphereLuts" (transmittance) + "AtmosphereLuts.multiScattering"; renames trans and ms.
   void addLutPasses(render_graph::RenderGraph& g, render_graph::TextureHandle& trans,
                     render_graph::TextureHandle& ms, bool sideEffect);

@@ -112,7 +112,7 @@ void PlanetClouds::bindCommon() const {
 }
 
 void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, GLuint skyView) const {
-  atmosphere_.bindShared(skyView);
+  atmosphere_.bindShared(skyView, 0); // the march reads no multiple scattering
   bindCommon();
   glBindTextureUnit(slots::kDepth, depth);
   marchProg_.use();

@@ -125,7 +125,7 @@ void DynamicSky::addPanoramaPasses(rg::RenderGraph& g, rg::TextureHandle pano, g
         d.t = b.write(pano, rg::Usage::StorageWrite, rg::Subresource::mip(0));
       },
       [this, sun, position](const One& d, rg::PassResources& res) {
-        atmosphere_.bindShared(skyView_.id());
+        atmosphere_.bindShared(skyView_.id(), atmosphere_.multiScatLut());
         SkyBakeParams p;
         p.origin = position;
         p.towardSun = sun;

@@ -16,6 +16,10 @@ GlTestEnv* glEnv() {
   static bool tried = false;
   if (!tried) {
     tried = true;
+    // Every graph a GL test executes runs under the bind check (src/render_graph/bind_check.h):
+    // a pass binding a graph resource it did not declare fails the test. 0 in the caller's
+    // environment turns it off.
+    setenv("TERRANAUT_GRAPH_GUARD", "1", 0);
     platform::ContextRequest req;
     req.headless = true;
     req.size = {256, 256};

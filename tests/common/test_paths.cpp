@@ -26,6 +26,8 @@ std::string terranautBinary() {
 }
 
 int runCommand(const std::string& cmd, std::string* output) {
+  // The game processes the tests start run every pass under the bind check too (gl_test_context.cpp).
+  setenv("TERRANAUT_GRAPH_GUARD", "1", 0);
   FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
   if (!pipe)
     return -1;
