@@ -12,7 +12,10 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = AERIAL_INSCATTER_IMAGE, rgba16f) uniform writeonly image3D uInScatter;
 layout(binding = AERIAL_TRANSMITTANCE_IMAGE, rgba16f) uniform writeonly image3D uTransmittance;
-uniform float uMaxDist;
+// Mirror: passes::AerialLutParams (src/passes/pass_params.h).
+layout(std140, binding = PASS_BLOCK) uniform AerialLutParams {
+  float uMaxDist;
+};
 
 void main() {
   ivec3 size = imageSize(uInScatter);

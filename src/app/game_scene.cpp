@@ -58,6 +58,11 @@ GameScene::GameScene(const SceneContext& ctx)
   int shadowRes = 512;
   while (shadowRes < 2.0f * renderScale * static_cast<float>(size_.y) && shadowRes < 2048)
     shadowRes *= 2;
+  // A map fitted to the whole planet (radius ~33) spreads its texels over more than the view: twice the
+  // side keeps the astronaut's shadow as sharp as the frustum-fitted near cascade it replaces
+  // (tests/game/first_view_test.cpp).
+  if (quality_.shadowWorldFit)
+    shadowRes *= 2;
   ro.shadowResolution = std::min(software_ ? shadowRes : 2048, quality_.shadowResolutionCap);
   ro.cascades.count = quality_.shadowCascades;
   if (quality_.shadowWorldFit)

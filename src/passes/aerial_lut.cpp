@@ -39,9 +39,12 @@ AerialLutData AerialLut::add(rg::RenderGraph& g, const Atmosphere& atmosphere, c
       [this, &atmosphere, maxDist](const Data& data, rg::PassResources& res) {
         atmosphere.bindShared(0, atmosphere.multiScatLut()); // no sky-view read
         program_.use();
-        glUniform1f(program_.uniform("uMaxDist"), maxDist);
+        AerialLutParams p;
+        p.maxDist = maxDist;
+        params_.update(p);
         gl::ScopedBindings bind;
-        bind.image(slots::kAerialInScatterImage, res.texture(data.inScatter), GL_WRITE_ONLY, GL_RGBA16F, 0,
+        bind.uniformBuffer(slots::kPassBlock, params_.id())
+            .image(slots::kAerialInScatterImage, res.texture(data.inScatter), GL_WRITE_ONLY, GL_RGBA16F, 0,
                    GL_TRUE)
             .image(slots::kAerialTransmittanceImage, res.texture(data.transmittance), GL_WRITE_ONLY,
                    GL_RGBA16F, 0, GL_TRUE);

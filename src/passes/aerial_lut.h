@@ -5,8 +5,10 @@
 // AerialPerspective march (9.5 ms of CPU per frame at 448x252 on llvmpipe) and its full-screen
 // read-modify-write pass do not run.
 #pragma once
+#include "gl/bindings.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "passes/pass_params.h"
 #include "passes/render_data.h"
 #include "render_graph/render_graph.h"
 
@@ -29,6 +31,7 @@ public:
 private:
   gl::Program program_;
   gl::Texture inScatter_, transmittance_;
+  gl::UniformBlock<AerialLutParams> params_{"aerialLut.params"};
 };
 
 } // namespace terranaut::passes

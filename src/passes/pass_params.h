@@ -69,6 +69,13 @@ struct BloomMixParams {
 };
 static_assert(sizeof(BloomMixParams) == 16 && offsetof(BloomMixParams, invLevels) == 4);
 
+// AerialLutParams, glsl/sky/aerial_lut.comp.glsl.
+struct AerialLutParams {
+  float maxDist = 1.0f; // distance of the last slice
+  float pad[3]{};
+};
+static_assert(sizeof(AerialLutParams) == 16 && offsetof(AerialLutParams, maxDist) == 0);
+
 // SkyBakeParams, glsl/sky/bake_params.glsl (sky-view bake, panorama, prefilter, BRDF LUT shaders).
 struct SkyBakeParams {
   glm::vec3 origin{0.0f};

@@ -256,6 +256,10 @@ TEST(Slots, GtaoGizmoAndSkyBakeBlocksMatchTheirStd140Mirrors) {
                                     {"uPlane", o(offsetof(BrushGizmoParams, plane))},
                                     {"uPlaneColor", o(offsetof(BrushGizmoParams, planeColor))},
                                     {"uOrigin", o(offsetof(BrushGizmoParams, origin))}}));
+  const BlockLayout aerial = blockLayout("sky/aerial_lut.comp.glsl", "AerialLutParams", {"uMaxDist"});
+  EXPECT_EQ(aerial.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(aerial.size, o(sizeof(passes::AerialLutParams)));
+  EXPECT_EQ(aerial.offsets, (Offsets{{"uMaxDist", o(offsetof(passes::AerialLutParams, maxDist))}}));
   const Offsets bakeOffsets{{"uOrigin", o(offsetof(SkyBakeParams, origin))},
                             {"uExposure", o(offsetof(SkyBakeParams, exposure))},
                             {"uTowardSun", o(offsetof(SkyBakeParams, towardSun))},
