@@ -98,15 +98,20 @@ TEST(CloudShadow, MapHoldsShadowAndClearSkyAndMovesWithTheWind) {
   EXPECT_NO_GL_ERRORS();
 }
 
-// Through the renderer's frame (the clouds feature): the same clouds with and without their shadow
-// map; the map darkens some of the sunlit ground and brightens nothing.
-TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
-  REQUIRE_GL();
+// The lighting scene with the sky and a 70%-coverage cloud layer (both renderer tests below).
+RendererOptions cloudySceneOptions() {
   RendererOptions o = testing::LightingScene::makeOptions();
   o.features.sky = true;
   o.features.clouds = true;
   o.clouds.coverage = 0.7f;
-  testing::LightingScene s(testing::kSceneSize, o);
+  return o;
+}
+
+// Through the renderer's frame (the clouds feature): the same clouds with and without their shadow
+// map; the map darkens some of the sunlit ground and brightens nothing.
+TEST(CloudShadow, DeferredLightingDarkensTheGroundUnderClouds) {
+  REQUIRE_GL();
+  testing::LightingScene s(testing::kSceneSize, cloudySceneOptions());
   PlanetClouds& clouds = *s.renderer.clouds();
   CloudSettings cs = clouds.settings();
   const int mapSize = cs.quality.shadowMapSize;
@@ -189,11 +194,7 @@ bool ranShadowMap(const Renderer& r) {
 // rebuilt when the sun or the wind moved the shadows past half a texel, or the settings changed.
 TEST(CloudShadow, RendererRebuildsTheMapOnlyWhenItsInputsMovedEnough) {
   REQUIRE_GL();
-  RendererOptions o = testing::LightingScene::makeOptions();
-  o.features.sky = true;
-  o.features.clouds = true;
-  o.clouds.coverage = 0.7f;
-  testing::LightingScene s(testing::kSceneSize, o);
+  testing::LightingScene s(testing::kSceneSize, cloudySceneOptions());
   s.inputs.taa = false; // frames compared exactly: no history
   PlanetClouds& clouds = *s.renderer.clouds();
   s.render();
