@@ -4,6 +4,7 @@
 // Mirror of the block: src/passes/sky_model.h (AtmosphereGpu).
 #ifndef LIB_ATMOSPHERE_GLSL
 #define LIB_ATMOSPHERE_GLSL
+#include "lib/constants.glsl"
 #include "lib/ray_sphere.glsl"
 #include "lib/slots.glsl"
 
@@ -18,11 +19,18 @@ layout(std140, binding = ATMOSPHERE_BLOCK) uniform AtmosphereBlock {
   vec4 aStars;    // brightness, sky cutoff
 };
 
+// A pass that also reads the G-buffer's albedo/normal/material units (the merged shading pass,
+// lighting/shading.comp.glsl) defines ATMOSPHERE_LUTS_ABOVE_GBUFFER: its LUTs sit on the SHADING_* units.
+#ifdef ATMOSPHERE_LUTS_ABOVE_GBUFFER
+layout(binding = SHADING_TRANSMITTANCE_UNIT) uniform sampler2D uTransmittanceLut;
+layout(binding = SHADING_MULTISCAT_UNIT) uniform sampler2D uMultiScatLut;
+layout(binding = SHADING_SKY_VIEW_UNIT) uniform sampler2D uSkyViewLut;
+#else
 layout(binding = ATMOSPHERE_TRANSMITTANCE_UNIT) uniform sampler2D uTransmittanceLut;
 layout(binding = ATMOSPHERE_MULTISCAT_UNIT) uniform sampler2D uMultiScatLut;
 layout(binding = ATMOSPHERE_SKY_VIEW_UNIT) uniform sampler2D uSkyViewLut;
+#endif
 
-const float kPi = 3.14159265358979;
 const vec2 kTransmittanceLutSize = vec2(256.0, 64.0);
 const vec2 kMultiScatLutSize = vec2(32.0, 32.0);
 const vec2 kSkyViewLutSize = vec2(192.0, 108.0);

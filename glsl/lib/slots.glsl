@@ -11,6 +11,7 @@
 #define ATMOSPHERE_BLOCK 2 // AtmosphereBlock, lib/atmosphere.glsl
 #define CLOUD_BLOCK 3      // CloudBlock, clouds/cloud_layout.glsl
 #define PASS_BLOCK 4       // the running pass's own std140 parameter block
+#define GIZMO_BLOCK 5      // BrushGizmoParams, gizmo/brush_gizmo.glsl (own pass or merged shading)
 
 // The image a full-screen compute pass writes (or reads and writes).
 #define OUT_IMAGE 0
@@ -34,6 +35,14 @@
 #define LIGHTING_AERIAL_TRANSMITTANCE_UNIT 12
 #define AERIAL_INSCATTER_IMAGE 0
 #define AERIAL_TRANSMITTANCE_IMAGE 1
+// The low preset's merged shading pass (lighting/shading.comp.glsl): sky + lighting + gizmo + cloud
+// composite in one dispatch. It reads the G-buffer on units 0..2, so its atmosphere LUTs sit above
+// everything else it samples (the cloud overlay is CLOUD_OVERLAY_UNIT); the lit HDR (before gizmo and
+// clouds, what the exposure meters) is its second image.
+#define SHADING_TRANSMITTANCE_UNIT 14
+#define SHADING_MULTISCAT_UNIT 15
+#define SHADING_SKY_VIEW_UNIT 16
+#define SHADING_LIT_IMAGE 1
 
 // Debug views (debug/debug_view.comp.glsl).
 #define DEBUG_HDR_UNIT 7

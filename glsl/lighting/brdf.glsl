@@ -1,7 +1,7 @@
 // Cook-Torrance pieces: GGX distribution, Smith height-correlated visibility, Schlick Fresnel.
 #ifndef LIGHTING_BRDF_GLSL
 #define LIGHTING_BRDF_GLSL
-const float kPi = 3.14159265359;
+#include "lib/constants.glsl"
 
 float dGgx(float ndh, float a) {
   float a2 = a * a;

@@ -87,6 +87,7 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.atmosphereQuality = quality_.atmosphere;
   ro.skyQuality = quality_.sky;
   ro.renderScale = renderScale;
+  ro.mergedShading = quality_.mergedShading;
   ro.progress = ctx.progress;
   auto progress = [&ctx](float p, const char* label) {
     if (ctx.progress)

@@ -201,8 +201,7 @@ void Atmosphere::dispatchAerial(GLuint hdr, GLuint depth, int width, int height)
   dispatchOverHdr(aerialProg_, hdr, depth, width, height, 0); // no sky-view read
 }
 
-rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
-                                         AtmosphereLutData* lutsOut) {
+AtmosphereLutData Atmosphere::addFrameLuts(rg::RenderGraph& g) {
   auto trans = g.importTexture("atmosphere.transmittance", transmittance_.desc(), transmittance_.id());
   auto ms = g.importTexture("atmosphere.multiScattering", multiScat_.desc(), multiScat_.id());
   if (dirty_)
@@ -227,16 +226,21 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
     skyView = view.skyView;
     skyViewDirty_ = false;
   }
+  return AtmosphereLutData{trans, ms, skyView};
+}
 
+rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
+                                         AtmosphereLutData* lutsOut) {
+  const AtmosphereLutData luts = addFrameLuts(g);
   struct SkyData {
     rg::TextureHandle hdr, depth, skyView;
   };
   const auto& sky = g.addPass<SkyData>(
       "Sky",
       [&](rg::PassBuilder& b, SkyData& d) {
-        b.read(trans, rg::Usage::Sampled);
-        b.read(ms, rg::Usage::Sampled); // bound by bindShared
-        d.skyView = b.read(skyView, rg::Usage::Sampled);
+        b.read(luts.transmittance, rg::Usage::Sampled);
+        b.read(luts.multiScat, rg::Usage::Sampled); // bound by bindShared
+        d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
         d.depth = b.read(depth, rg::Usage::Sampled);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
@@ -245,7 +249,7 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
         dispatchSky(res.texture(d.hdr), res.texture(d.depth), desc.width, desc.height);
       });
   if (lutsOut)
-    *lutsOut = AtmosphereLutData{trans, ms, skyView};
+    *lutsOut = luts;
   return sky.hdr;
 }
 

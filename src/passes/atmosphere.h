@@ -62,6 +62,10 @@ public:
   // strength). addSkyPass writes only pixels with depth == 0, so it may run before or after lighting.
   // lutsOut (optional): this frame's LUT handles, for the passes lit through the atmosphere later
   // (the clouds).
+  // The LUT passes this frame needs (transmittance + multiple scattering when the settings changed,
+  // the sky-view LUT when its gate fired) and the LUTs' handles; addSkyPass starts with it, the merged
+  // shading pass (shading_pass.h) calls it instead.
+  AtmosphereLutData addFrameLuts(render_graph::RenderGraph& g);
   render_graph::TextureHandle addSkyPass(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
                                          render_graph::TextureHandle depth,
                                          AtmosphereLutData* lutsOut = nullptr);
@@ -85,6 +89,7 @@ public:
   GLuint transmittanceLut() const { return transmittance_.id(); }
   GLuint multiScatLut() const { return multiScat_.id(); }
   GLuint skyViewLut() const { return skyView_.id(); }
+  GLuint uniformBuffer() const { return ubo_.id(); } // the AtmosphereBlock (slots::kAtmosphereBlock)
   int lutBuilds() const { return lutBuilds_; }
   // This frame's camera position and toward-sun (before addSkyPass); enables the sky-view gate.
   void setSkyViewInputs(glm::vec3 cameraPos, glm::vec3 towardSun);

@@ -188,11 +188,18 @@ std::optional<CloudShadowData> PlanetClouds::addShadowPass(rg::RenderGraph& g, c
   return CloudShadowData{d.map, d.params};
 }
 
-rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depthIn,
+rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
                                     const AtmosphereLutData* skyLuts, const FrameInputs& in,
                                     glm::ivec2 renderSize) {
+  const std::optional<CloudOverlayData> overlay = addMarch(g, depth, skyLuts, in, renderSize);
+  return overlay ? addComposite(g, hdr, depth, *overlay) : hdr;
+}
+
+std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::TextureHandle depthIn,
+                                                       const AtmosphereLutData* skyLuts,
+                                                       const FrameInputs& in, glm::ivec2 renderSize) {
   if (!in.clouds)
-    return hdr;
+    return std::nullopt;
   frameUniforms(in);
   AtmosphereLutData luts;
   if (skyLuts) {
@@ -229,6 +236,12 @@ rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, r
         dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height},
                       res.texture(d.skyView));
       });
+  return CloudOverlayData{m.overlay, params};
+}
+
+rg::TextureHandle PlanetClouds::addComposite(rg::RenderGraph& g, rg::TextureHandle hdr,
+                                             rg::TextureHandle depthIn, const CloudOverlayData& overlay) {
+  const rg::BufferHandle params = overlay.params;
 
   struct CompositeData {
     rg::TextureHandle hdr, depth, overlay;
@@ -237,7 +250,7 @@ rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, r
       "Clouds.composite",
       [&](rg::PassBuilder& b, CompositeData& d) {
         b.read(params, rg::Usage::Uniform);
-        d.overlay = b.read(m.overlay, rg::Usage::Sampled);
+        d.overlay = b.read(overlay.overlay, rg::Usage::Sampled);
         d.depth = b.read(depthIn, rg::Usage::Sampled);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
       },

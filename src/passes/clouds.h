@@ -61,6 +61,13 @@ struct CloudSettings {
   CloudQuality quality;
 };
 
+// This frame's cloud overlay (Clouds.march, premultiplied RGBA16F at overlaySize) and the cloud
+// block whose cSteps.z is its stride, for the composite (clouds/overlay_sample.glsl).
+struct CloudOverlayData {
+  render_graph::TextureHandle overlay;
+  render_graph::BufferHandle params;
+};
+
 class PlanetClouds {
 public:
   // The atmosphere lights the clouds (transmittance LUT) and hazes them (sky-view LUT); it must
@@ -79,6 +86,15 @@ public:
   render_graph::TextureHandle add(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
                                   render_graph::TextureHandle depth, const AtmosphereLutData* skyLuts,
                                   const FrameInputs& in, glm::ivec2 renderSize);
+  // add() in two halves: Clouds.march alone (nullopt when in.clouds is false; it reads depth, the
+  // LUTs, the noise and the cloud block, never hdr, so it may run before the lighting), and
+  // Clouds.composite of that overlay over hdr.
+  std::optional<CloudOverlayData> addMarch(render_graph::RenderGraph& g, render_graph::TextureHandle depth,
+                                           const AtmosphereLutData* skyLuts, const FrameInputs& in,
+                                           glm::ivec2 renderSize);
+  render_graph::TextureHandle addComposite(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
+                                           render_graph::TextureHandle depth,
+                                           const CloudOverlayData& overlay);
 
   // Immediate GL (tests, benchmarks). updateUniforms fills and uploads the parameter block for a
   // frame; the dispatches bind it, the view block (binding 0) must be bound by the caller, and

@@ -2,7 +2,8 @@
 // handles it reads and returns the ones it wrote, so the order below is the data flow
 // (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL, cloud shadows -> sky + lighting
 // -> exposure
-// -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present.
+// -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present. With mergedShading (the
+// low preset) the cloud march runs first and one Shading pass does sky, lighting, gizmo and composite.
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
 #include "passes/renderer.h"
@@ -27,6 +28,41 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
     cloudShadow = clouds_->addShadowPass(g, in); // nullopt with --noclouds or no shadow map
   f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
+  rg::TextureHandle hdr;
+  if (shading_) { // low: one pass shades every pixel (shading_pass.h); the clouds are marched first
+    const AtmosphereLutData skyLuts = atmosphere_->addFrameLuts(g);
+    const AerialLutData aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
+                                                 options_.planetRadius + options_.atmosphereHeight);
+    std::optional<CloudOverlayData> clouds;
+    if (clouds_)
+      clouds = clouds_->addMarch(g, f.gbuffer.depth, &skyLuts, in, renderSize_);
+    const BrushGizmoParams gizmo =
+        in.brush.visible ? brushGizmoParams(in.brush, view_.viewProj, renderSize_) : BrushGizmoParams{};
+    const ShadingPass::Outputs out = shading_->add(g, renderSize_,
+                                                   {f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, aerial,
+                                                    skyLuts, clouds, gizmo, atmosphere_->uniformBuffer()});
+    f.hdrLit = out.lit;
+    f.exposure = exposure_.add(g, f.hdrLit, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
+    f.hdrScene = hdr = out.hdr;
+  } else {
+    hdr = addSeparateShading(g, in, f);
+  }
+
+  if (taa_)
+    hdr = taa_->add(g, hdr, f.gbuffer, in); // resolves the jitter; passes through when !in.taa
+  if (bloom_)
+    hdr = bloom_->add(g, hdr);
+  f.hdr = hdr;
+
+  f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),
+                            {options_.skyColor, options_.litViewExposure, sky_ != nullptr});
+  g.present(f.output); // the app blits, samples (HUD) or reads it next
+  return f;
+}
+
+// The medium and high presets: Sky, DeferredLighting, Exposure, BrushGizmo, AerialPerspective and the
+// clouds as passes of their own; sets f.hdrLit, f.exposure and f.hdrScene and returns f.hdrScene.
+rg::TextureHandle Renderer::addSeparateShading(rg::RenderGraph& g, const FrameInputs& in, FrameResources& f) {
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
   rg::TextureHandle hdr =
       g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
@@ -49,16 +85,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
     hdr = clouds_->add(g, hdr, f.gbuffer.depth, atmosphere_ ? &skyLuts : nullptr, in, renderSize_);
   f.hdrScene = hdr;
 
-  if (taa_)
-    hdr = taa_->add(g, hdr, f.gbuffer, in); // resolves the jitter; passes through when !in.taa
-  if (bloom_)
-    hdr = bloom_->add(g, hdr);
-  f.hdr = hdr;
-
-  f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),
-                            {options_.skyColor, options_.litViewExposure, sky_ != nullptr});
-  g.present(f.output); // the app blits, samples (HUD) or reads it next
-  return f;
+  return hdr;
 }
 
 // The IBL maps: the first frame bakes them whole; later gate firings re-bake one step per frame into

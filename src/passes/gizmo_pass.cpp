@@ -68,6 +68,30 @@ glm::vec3 brushGizmoColor(const BrushInputs& brush) {
 BrushGizmoPass::BrushGizmoPass(const gl::ShaderLoader& loader)
     : program_(gl::Program::compute(loader, "gizmo/brush.comp.glsl")) {}
 
+BrushGizmoParams brushGizmoParams(const BrushInputs& brush, const glm::mat4& viewProj, glm::ivec2 size) {
+  const bool shaped =
+      brush.look == BrushLook::Stamp && brush.shape != BrushShape::Sphere && brush.shapeHalf > 0.0f;
+  const glm::mat3 frame = shapeFrame(brush.shapeUp, brush.shapeForward);
+  const bool plane =
+      brush.look == BrushLook::Flatten && brush.plane && glm::length(brush.planeNormal) > 1e-6f;
+  const glm::vec3 n = plane ? glm::normalize(brush.planeNormal) : glm::vec3(0.0f, 1.0f, 0.0f);
+  const PixelRect rect = brushGizmoRect(brush, viewProj, size);
+  BrushGizmoParams p;
+  p.sphere = glm::vec4(brush.center, brush.radius);
+  p.color = brushGizmoColor(brush);
+  p.alpha = 0.3f;
+  for (int c = 0; c < 3; ++c)
+    p.shapeFrame[c] = glm::vec4(frame[c], 0.0f);
+  p.shape = shaped ? static_cast<int>(brush.shape) : 0;
+  p.shapeHalf = brush.shapeHalf;
+  p.planeOn = plane ? 1 : 0;
+  p.plane = glm::vec4(n, glm::dot(n, brush.planePoint));
+  p.planeColor = kFlattenPlaneColor;
+  p.origin = rect.min;
+  p.rectMax = rect.max;
+  return p;
+}
+
 rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr, rg::TextureHandle depth,
                                       const BrushInputs& brush, const glm::mat4& viewProj) {
   struct Data {
@@ -80,36 +104,17 @@ rg::TextureHandle BrushGizmoPass::add(rg::RenderGraph& graph, rg::TextureHandle 
         data.hdr = b.write(hdr, rg::Usage::StorageWrite); // load + store per pixel
       },
       [this, brush, viewProj](const Data& data, rg::PassResources& res) {
-        program_.use();
-        const glm::vec3 color = brushGizmoColor(brush);
-        const bool shaped =
-            brush.look == BrushLook::Stamp && brush.shape != BrushShape::Sphere && brush.shapeHalf > 0.0f;
-        const glm::mat3 frame = shapeFrame(brush.shapeUp, brush.shapeForward);
-        const bool plane =
-            brush.look == BrushLook::Flatten && brush.plane && glm::length(brush.planeNormal) > 1e-6f;
-        const glm::vec3 n = plane ? glm::normalize(brush.planeNormal) : glm::vec3(0.0f, 1.0f, 0.0f);
         const auto& desc = res.desc(data.hdr);
-        const PixelRect rect = brushGizmoRect(brush, viewProj, {desc.width, desc.height});
-        const glm::ivec2 extent = rect.max - rect.min;
+        const BrushGizmoParams p = brushGizmoParams(brush, viewProj, {desc.width, desc.height});
+        const glm::ivec2 extent = p.rectMax - p.origin;
         if (extent.x <= 0 || extent.y <= 0)
           return; // off-screen
-        BrushGizmoParams p;
-        p.sphere = glm::vec4(brush.center, brush.radius);
-        p.color = color;
-        p.alpha = 0.3f;
-        for (int c = 0; c < 3; ++c)
-          p.shapeFrame[c] = glm::vec4(frame[c], 0.0f);
-        p.shape = shaped ? static_cast<int>(brush.shape) : 0;
-        p.shapeHalf = brush.shapeHalf;
-        p.planeOn = plane ? 1 : 0;
-        p.plane = glm::vec4(n, glm::dot(n, brush.planePoint));
-        p.planeColor = kFlattenPlaneColor;
-        p.origin = rect.min;
+        program_.use();
         params_.update(p);
         gl::ScopedBindings bind;
         bind.texture(slots::kDepth, res.texture(data.depth));
         bind.image(slots::kOutImage, res.texture(data.hdr), GL_READ_WRITE, GL_RGBA16F);
-        bind.uniformBuffer(slots::kPassBlock, params_.id());
+        bind.uniformBuffer(slots::kGizmoBlock, params_.id());
         program_.dispatchCovering(extent.x, extent.y);
       });
   return d.hdr;

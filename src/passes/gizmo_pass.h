@@ -26,6 +26,10 @@ struct PixelRect {
 };
 PixelRect brushGizmoRect(const BrushInputs& brush, const glm::mat4& viewProj, glm::ivec2 size);
 
+// The gizmo's parameter block for a size.x x size.y target: shape, colour, plane and the screen
+// rectangle (brushGizmoRect). The gizmo pass and the merged shading pass (shading_pass.h) bind it.
+BrushGizmoParams brushGizmoParams(const BrushInputs& brush, const glm::mat4& viewProj, glm::ivec2 size);
+
 class BrushGizmoPass {
 public:
   explicit BrushGizmoPass(const gl::ShaderLoader& loader);

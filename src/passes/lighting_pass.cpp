@@ -57,7 +57,6 @@ gl::Texture makeNoCloudShadow() {
 }
 } // namespace
 
-namespace {
 std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount, bool whiteAo) {
   std::vector<std::string> d{"SHADOW_PCF_SIDE " + std::to_string(pcfSide),
                              "SHADOW_CASCADE_COUNT " + std::to_string(cascadeCount)};
@@ -67,7 +66,16 @@ std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascad
     d.emplace_back("WHITE_AO");
   return d;
 }
-} // namespace
+
+LightingParams DeferredLightingPass::block(const Params& params, const IblData& ibl) {
+  LightingParams block;
+  block.skyColor = params.skyColor;
+  block.writeSky = params.writeSky ? 1 : 0;
+  block.prefilteredMaxMip = static_cast<float>(ibl.prefilteredMips - 1);
+  block.iblIntensity = ibl.intensity;
+  block.aerialMaxDist = params.aerial.maxDist;
+  return block;
+}
 
 DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut,
                                            int cascadeCount, bool whiteAo)
@@ -151,15 +159,8 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         }
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
-      [this, params, mips = ibl.prefilteredMips, intensity = ibl.intensity](const Data& data,
-                                                                            rg::PassResources& res) {
-        LightingParams block;
-        block.skyColor = params.skyColor;
-        block.writeSky = params.writeSky ? 1 : 0;
-        block.prefilteredMaxMip = static_cast<float>(mips - 1);
-        block.iblIntensity = intensity;
-        block.aerialMaxDist = params.aerial.maxDist;
-        params_.update(block);
+      [this, lit = block(params, ibl)](const Data& data, rg::PassResources& res) {
+        params_.update(lit);
         program_.use();
         gl::ScopedBindings bind;
         bind.texture(slots::kAlbedo, res.texture(data.g.albedo))

@@ -11,6 +11,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace terranaut::passes {
 
@@ -23,7 +25,8 @@ struct IblTextures {
   float intensity = 1.0f;
 };
 
-// std140 mirror of LightingParams (glsl/lighting/deferred.comp.glsl, binding slots::kPassBlock).
+// std140 mirror of LightingParams (glsl/lighting/deferred_shade.glsl, binding slots::kPassBlock; the
+// lighting pass and the merged shading pass, shading_pass.h).
 struct LightingParams {
   glm::vec3 skyColor{0.0f};
   std::int32_t writeSky = 1; // fills the vec3's 16-byte slot
@@ -35,6 +38,9 @@ struct LightingParams {
 static_assert(sizeof(LightingParams) == 32 && offsetof(LightingParams, writeSky) == 12 &&
               offsetof(LightingParams, prefilteredMaxMip) == 16 &&
               offsetof(LightingParams, iblIntensity) == 20 && offsetof(LightingParams, aerialMaxDist) == 24);
+
+// The lighting program's defines (glsl/lighting/deferred_shade.glsl), shared with the merged pass.
+std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount, bool whiteAo);
 
 class DeferredLightingPass {
 public:
@@ -55,6 +61,8 @@ public:
     glm::vec3 skyColor{0.0f};
     AerialLutData aerial; // applied when the pass was built with aerialLut (then required)
   };
+  // The LightingParams block for these params and IBL maps.
+  static LightingParams block(const Params& params, const IblData& ibl);
   // The no-cloud-shadow map and zero cloud block as graph imports (clouds off).
   CloudShadowData noCloudShadow(rg::RenderGraph& graph) const;
   // Lights every geometry pixel of hdr (image store) from the G-buffer, shadows, AO, IBL and the

@@ -109,7 +109,8 @@ struct GtaoFilterParams {
 };
 static_assert(sizeof(GtaoFilterParams) == 16);
 
-// BrushGizmoParams, glsl/gizmo/brush.comp.glsl. mat3 in std140 is three vec4-strided columns.
+// BrushGizmoParams, glsl/gizmo/brush_gizmo.glsl (binding slots::kGizmoBlock: the gizmo pass and the
+// merged shading pass). mat3 in std140 is three vec4-strided columns.
 struct BrushGizmoParams {
   glm::vec4 sphere{0.0f}; // xyz centre, w radius
   glm::vec3 color{1.0f};
@@ -122,12 +123,13 @@ struct BrushGizmoParams {
   glm::vec4 plane{0.0f}; // xyz unit normal, w = dot(normal, point on the plane)
   glm::vec3 planeColor{0.0f};
   float pad1 = 0.0f;
-  glm::ivec2 origin{0}; // the dispatch's screen-rectangle corner
-  std::int32_t pad2[2]{};
+  glm::ivec2 origin{0};  // the shape's screen rectangle [origin, rectMax); the gizmo pass dispatches over it
+  glm::ivec2 rectMax{0}; // origin == rectMax (the default): nothing to draw
 };
 static_assert(sizeof(BrushGizmoParams) == 144 && offsetof(BrushGizmoParams, alpha) == 28 &&
               offsetof(BrushGizmoParams, shapeFrame) == 32 && offsetof(BrushGizmoParams, shape) == 80 &&
               offsetof(BrushGizmoParams, planeOn) == 88 && offsetof(BrushGizmoParams, plane) == 96 &&
-              offsetof(BrushGizmoParams, planeColor) == 112 && offsetof(BrushGizmoParams, origin) == 128);
+              offsetof(BrushGizmoParams, planeColor) == 112 && offsetof(BrushGizmoParams, origin) == 128 &&
+              offsetof(BrushGizmoParams, rectMax) == 136);
 
 } // namespace terranaut::passes

@@ -38,6 +38,8 @@ struct QualitySettings {
   // Internal resolution / output (RendererOptions::renderScale): every pass runs on fewer pixels and
   // the composite upsamples; the HUD stays at the output size.
   float renderScale = 1.0f;
+  // Sky, lighting, gizmo and cloud composite in one full-screen pass (RendererOptions::mergedShading).
+  bool mergedShading = false;
 };
 
 QualitySettings qualitySettings(Quality q);

@@ -69,6 +69,12 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
     if (options.atmosphereQuality.aerialLut)
       aerialLut_ = std::make_unique<AerialLut>(loader);
   }
+  if (options.mergedShading) {
+    if (!aerialLut_)
+      throw std::invalid_argument("Renderer: mergedShading needs the sky feature with the aerial LUT");
+    shading_ = std::make_unique<ShadingPass>(loader, options.shadowPcfSide, options.cascades.count,
+                                             !options.features.gtao);
+  }
   if (f.clouds) {
     // The clouds are lit through the atmosphere's transmittance LUT and hazed by its sky view.
     if (!atmosphere_)

@@ -18,6 +18,7 @@
 #include "passes/gizmo_pass.h"
 #include "passes/gtao.h"
 #include "passes/lighting_pass.h"
+#include "passes/shading_pass.h"
 #include "passes/taa.h"
 #include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
@@ -54,6 +55,9 @@ struct RendererOptions {
   // Internal resolution / output resolution: every pass runs at renderSize(), the composite upsamples
   // to size() (bilinear) and the HUD draws at size(). Below 1 on llvmpipe's low preset (quality.cpp).
   float renderScale = 1.0f;
+  // Sky, lighting, gizmo and cloud composite in one pass (ShadingPass; the low preset). Needs the sky
+  // feature with atmosphereQuality.aerialLut (the aerial perspective folded into the lighting).
+  bool mergedShading = false;
   FrameFeatures features;
   // Per-feature settings, used when the feature is on.
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
@@ -122,6 +126,7 @@ private:
   void updateUniforms(const FrameInputs& in);
   GeometryBufferHandles importGeometry(rg::RenderGraph& graph) const;
   IblData skyIbl(rg::RenderGraph& graph, const FrameInputs& in);
+  rg::TextureHandle addSeparateShading(rg::RenderGraph& graph, const FrameInputs& in, FrameResources& f);
 
   RendererOptions options_;
   glm::ivec2 size_, renderSize_;
@@ -138,6 +143,7 @@ private:
   std::unique_ptr<Atmosphere> atmosphere_;
   std::unique_ptr<DynamicSky> sky_;
   std::unique_ptr<AerialLut> aerialLut_; // low preset: aerial perspective folded into the lighting
+  std::unique_ptr<ShadingPass> shading_; // low preset: sky + lighting + gizmo + cloud composite, one pass
   std::unique_ptr<Gtao> gtao_;
   std::unique_ptr<PlanetClouds> clouds_;
   std::unique_ptr<Taa> taa_;

@@ -12,6 +12,7 @@ inline constexpr GLuint kShadowBlock = 1;     // SHADOW_BLOCK, shadow/cascades.g
 inline constexpr GLuint kAtmosphereBlock = 2; // ATMOSPHERE_BLOCK, lib/atmosphere.glsl
 inline constexpr GLuint kCloudBlock = 3;      // CLOUD_BLOCK, clouds/cloud_layout.glsl
 inline constexpr GLuint kPassBlock = 4;       // PASS_BLOCK: the running pass's own parameters
+inline constexpr GLuint kGizmoBlock = 5;      // GIZMO_BLOCK: BrushGizmoParams
 
 inline constexpr GLuint kOutImage = 0; // OUT_IMAGE
 
@@ -33,6 +34,12 @@ inline constexpr GLuint kAerialInScatter = 11;         // LIGHTING_AERIAL_INSCAT
 inline constexpr GLuint kAerialTransmittance = 12;     // LIGHTING_AERIAL_TRANSMITTANCE_UNIT
 inline constexpr GLuint kAerialInScatterImage = 0;     // AERIAL_INSCATTER_IMAGE
 inline constexpr GLuint kAerialTransmittanceImage = 1; // AERIAL_TRANSMITTANCE_IMAGE
+
+// The merged shading pass (low preset).
+inline constexpr GLuint kShadingTransmittanceLut = 14; // SHADING_TRANSMITTANCE_UNIT
+inline constexpr GLuint kShadingMultiScatLut = 15;     // SHADING_MULTISCAT_UNIT
+inline constexpr GLuint kShadingSkyViewLut = 16;       // SHADING_SKY_VIEW_UNIT
+inline constexpr GLuint kShadingLitImage = 1;          // SHADING_LIT_IMAGE
 
 // Debug views.
 inline constexpr GLuint kDebugHdr = 7; // DEBUG_HDR_UNIT

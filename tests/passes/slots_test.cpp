@@ -1,7 +1,7 @@
 // Binding slots named once: every #define of glsl/lib/slots.glsl equals its C++ mirror in
 // src/passes/slots.h (and no slot is missing on either side of the table), the driver reports the
 // named units for the shaders' samplers, and every per-pass std140 block matches its C++ mirror
-// (lighting, TAA, debug view, exposure, bloom, GTAO, brush gizmo, IBL bake).
+// (lighting, merged shading, TAA, debug view, exposure, bloom, GTAO, brush gizmo, IBL bake).
 #include "common/gl_test_context.h"
 #include "common/test_paths.h"
 #include "gl/debug_output.h"
@@ -43,6 +43,7 @@ TEST(Slots, GlslDefinesMatchTheCppMirror) {
       {"ATMOSPHERE_BLOCK", slots::kAtmosphereBlock},
       {"CLOUD_BLOCK", slots::kCloudBlock},
       {"PASS_BLOCK", slots::kPassBlock},
+      {"GIZMO_BLOCK", slots::kGizmoBlock},
       {"OUT_IMAGE", slots::kOutImage},
       {"GBUFFER_ALBEDO_UNIT", slots::kAlbedo},
       {"GBUFFER_NORMAL_UNIT", slots::kNormal},
@@ -58,6 +59,10 @@ TEST(Slots, GlslDefinesMatchTheCppMirror) {
       {"LIGHTING_AERIAL_INSCATTER_UNIT", slots::kAerialInScatter},
       {"LIGHTING_AERIAL_TRANSMITTANCE_UNIT", slots::kAerialTransmittance},
       {"AERIAL_INSCATTER_IMAGE", slots::kAerialInScatterImage},
+      {"SHADING_TRANSMITTANCE_UNIT", slots::kShadingTransmittanceLut},
+      {"SHADING_MULTISCAT_UNIT", slots::kShadingMultiScatLut},
+      {"SHADING_SKY_VIEW_UNIT", slots::kShadingSkyViewLut},
+      {"SHADING_LIT_IMAGE", slots::kShadingLitImage},
       {"AERIAL_TRANSMITTANCE_IMAGE", slots::kAerialTransmittanceImage},
       {"DEBUG_HDR_UNIT", slots::kDebugHdr},
       {"DEBUG_SKY_UNIT", slots::kDebugSky},
@@ -108,6 +113,16 @@ TEST(Slots, ShadersSampleAtTheNamedUnits) {
   EXPECT_EQ(samplerUnit(lighting, "uPrefiltered"), GLint(slots::kPrefiltered));
   EXPECT_EQ(samplerUnit(lighting, "uBrdfLut"), GLint(slots::kBrdfLut));
   EXPECT_EQ(samplerUnit(lighting, "uCloudShadow"), GLint(slots::kCloudShadow));
+  // The merged pass samples the G-buffer, the lighting's maps, the overlay and the LUTs moved above them.
+  const gl::Program shading = gl::Program::compute(shaderLoader(), "lighting/shading.comp.glsl");
+  EXPECT_EQ(samplerUnit(shading, "uAlbedo"), GLint(slots::kAlbedo));
+  EXPECT_EQ(samplerUnit(shading, "uDepth"), GLint(slots::kDepth));
+  EXPECT_EQ(samplerUnit(shading, "uShadow"), GLint(slots::kShadowMap));
+  EXPECT_EQ(samplerUnit(shading, "uAerialInScatter"), GLint(slots::kAerialInScatter));
+  EXPECT_EQ(samplerUnit(shading, "uAerialTransmittance"), GLint(slots::kAerialTransmittance));
+  EXPECT_EQ(samplerUnit(shading, "uOverlay"), GLint(slots::kCloudOverlay));
+  EXPECT_EQ(samplerUnit(shading, "uTransmittanceLut"), GLint(slots::kShadingTransmittanceLut));
+  EXPECT_EQ(samplerUnit(shading, "uSkyViewLut"), GLint(slots::kShadingSkyViewLut));
   const gl::Program debug = gl::Program::compute(shaderLoader(), "debug/debug_view.comp.glsl");
   EXPECT_EQ(samplerUnit(debug, "uDepth"), GLint(slots::kDepth));
   EXPECT_EQ(samplerUnit(debug, "uMotion"), GLint(slots::kMotion));
@@ -151,15 +166,20 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
   REQUIRE_GL();
   using passes::LightingParams, passes::TaaParams, passes::DebugViewParams, passes::AdaptParams;
   const auto o = [](std::size_t v) { return static_cast<GLint>(v); };
-  const BlockLayout lighting = blockLayout("lighting/deferred.comp.glsl", "LightingParams",
-                                           {"uSkyColor", "uWriteSky", "uPrefilteredMaxMip", "uIblIntensity"});
-  EXPECT_EQ(lighting.binding, GLint(slots::kPassBlock));
-  EXPECT_EQ(lighting.size, o(sizeof(LightingParams)));
-  EXPECT_EQ(lighting.offsets, (std::map<std::string, GLint>{
-                                  {"uSkyColor", o(offsetof(LightingParams, skyColor))},
-                                  {"uWriteSky", o(offsetof(LightingParams, writeSky))},
-                                  {"uPrefilteredMaxMip", o(offsetof(LightingParams, prefilteredMaxMip))},
-                                  {"uIblIntensity", o(offsetof(LightingParams, iblIntensity))}}));
+  for (const char* shader : {"lighting/deferred.comp.glsl", "lighting/shading.comp.glsl"}) {
+    const BlockLayout lighting =
+        blockLayout(shader, "LightingParams",
+                    {"uSkyColor", "uWriteSky", "uPrefilteredMaxMip", "uIblIntensity", "uAerialMaxDist"});
+    EXPECT_EQ(lighting.binding, GLint(slots::kPassBlock)) << shader;
+    EXPECT_EQ(lighting.size, o(sizeof(LightingParams))) << shader;
+    EXPECT_EQ(lighting.offsets, (std::map<std::string, GLint>{
+                                    {"uSkyColor", o(offsetof(LightingParams, skyColor))},
+                                    {"uWriteSky", o(offsetof(LightingParams, writeSky))},
+                                    {"uPrefilteredMaxMip", o(offsetof(LightingParams, prefilteredMaxMip))},
+                                    {"uIblIntensity", o(offsetof(LightingParams, iblIntensity))},
+                                    {"uAerialMaxDist", o(offsetof(LightingParams, aerialMaxDist))}}))
+        << shader;
+  }
   const BlockLayout taa =
       blockLayout("post/taa.comp.glsl", "TaaParams", {"uHistoryValid", "uBlend", "uGamma", "uClip"});
   EXPECT_EQ(taa.binding, GLint(slots::kPassBlock));
@@ -241,21 +261,26 @@ TEST(Slots, GtaoGizmoAndSkyBakeBlocksMatchTheirStd140Mirrors) {
     EXPECT_EQ(filter.offsets, (Offsets{{"uDepthTolerance", o(offsetof(GtaoFilterParams, depthTolerance))}}))
         << shader;
   }
-  const BlockLayout gizmo = blockLayout("gizmo/brush.comp.glsl", "BrushGizmoParams",
-                                        {"uSphere", "uColor", "uAlpha", "uShapeFrame", "uShape", "uShapeHalf",
-                                         "uPlaneOn", "uPlane", "uPlaneColor", "uOrigin"});
-  EXPECT_EQ(gizmo.binding, GLint(slots::kPassBlock));
-  EXPECT_EQ(gizmo.size, o(sizeof(BrushGizmoParams)));
-  EXPECT_EQ(gizmo.offsets, (Offsets{{"uSphere", o(offsetof(BrushGizmoParams, sphere))},
-                                    {"uColor", o(offsetof(BrushGizmoParams, color))},
-                                    {"uAlpha", o(offsetof(BrushGizmoParams, alpha))},
-                                    {"uShapeFrame", o(offsetof(BrushGizmoParams, shapeFrame))},
-                                    {"uShape", o(offsetof(BrushGizmoParams, shape))},
-                                    {"uShapeHalf", o(offsetof(BrushGizmoParams, shapeHalf))},
-                                    {"uPlaneOn", o(offsetof(BrushGizmoParams, planeOn))},
-                                    {"uPlane", o(offsetof(BrushGizmoParams, plane))},
-                                    {"uPlaneColor", o(offsetof(BrushGizmoParams, planeColor))},
-                                    {"uOrigin", o(offsetof(BrushGizmoParams, origin))}}));
+  for (const char* shader : {"gizmo/brush.comp.glsl", "lighting/shading.comp.glsl"}) {
+    const BlockLayout gizmo =
+        blockLayout(shader, "BrushGizmoParams",
+                    {"uSphere", "uColor", "uAlpha", "uShapeFrame", "uShape", "uShapeHalf", "uPlaneOn",
+                     "uPlane", "uPlaneColor", "uOrigin", "uRectMax"});
+    EXPECT_EQ(gizmo.binding, GLint(slots::kGizmoBlock)) << shader;
+    EXPECT_EQ(gizmo.size, o(sizeof(BrushGizmoParams))) << shader;
+    EXPECT_EQ(gizmo.offsets, (Offsets{{"uSphere", o(offsetof(BrushGizmoParams, sphere))},
+                                      {"uColor", o(offsetof(BrushGizmoParams, color))},
+                                      {"uAlpha", o(offsetof(BrushGizmoParams, alpha))},
+                                      {"uShapeFrame", o(offsetof(BrushGizmoParams, shapeFrame))},
+                                      {"uShape", o(offsetof(BrushGizmoParams, shape))},
+                                      {"uShapeHalf", o(offsetof(BrushGizmoParams, shapeHalf))},
+                                      {"uPlaneOn", o(offsetof(BrushGizmoParams, planeOn))},
+                                      {"uPlane", o(offsetof(BrushGizmoParams, plane))},
+                                      {"uPlaneColor", o(offsetof(BrushGizmoParams, planeColor))},
+                                      {"uOrigin", o(offsetof(BrushGizmoParams, origin))},
+                                      {"uRectMax", o(offsetof(BrushGizmoParams, rectMax))}}))
+        << shader;
+  }
   const BlockLayout aerial = blockLayout("sky/aerial_lut.comp.glsl", "AerialLutParams", {"uMaxDist"});
   EXPECT_EQ(aerial.binding, GLint(slots::kPassBlock));
   EXPECT_EQ(aerial.size, o(sizeof(passes::AerialLutParams)));
