@@ -128,13 +128,52 @@ CloudShadowData DeferredLightingPass::noCloudShadow(rg::RenderGraph& graph) cons
       graph.importBuffer("lighting.noCloudParams", {sizeof(CloudUniforms)}, noCloudParams_.id())};
 }
 
+LightingReads DeferredLightingPass::declareReads(rg::PassBuilder& b, const GBufferData& g,
+                                                 const ShadowData& shadow, const AoData& ao,
+                                                 const IblData& ibl, const CloudShadowData& clouds,
+                                                 const AerialLutData* aerial) {
+  LightingReads r;
+  r.g.albedo = b.read(g.albedo, rg::Usage::Sampled);
+  r.g.normal = b.read(g.normal, rg::Usage::Sampled);
+  r.g.material = b.read(g.material, rg::Usage::Sampled);
+  r.g.depth = b.read(g.depth, rg::Usage::Sampled);
+  r.shadow = b.read(shadow.cascades, rg::Usage::Sampled);
+  r.ao = b.read(ao.ao, rg::Usage::Sampled);
+  r.irradiance = b.read(ibl.irradiance, rg::Usage::Sampled);
+  r.prefiltered = b.read(ibl.prefiltered, rg::Usage::Sampled);
+  r.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
+  r.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
+  if (aerial) {
+    r.aerialIn = b.read(aerial->inScatter, rg::Usage::Sampled);
+    r.aerialT = b.read(aerial->transmittance, rg::Usage::Sampled);
+  }
+  return r;
+}
+
+void DeferredLightingPass::bindReads(gl::ScopedBindings& bind, rg::PassResources& res,
+                                     const LightingReads& r) const {
+  bind.texture(slots::kAlbedo, res.texture(r.g.albedo))
+      .texture(slots::kNormal, res.texture(r.g.normal))
+      .texture(slots::kMaterial, res.texture(r.g.material))
+      .texture(slots::kDepth, res.texture(r.g.depth))
+      .texture(slots::kAo, res.texture(r.ao), linearSampler_.id())
+      .texture(slots::kShadowMap, res.texture(r.shadow), shadowSampler_.id())
+      .texture(slots::kIrradiance, res.texture(r.irradiance), cubeSampler_.id())
+      .texture(slots::kPrefiltered, res.texture(r.prefiltered), cubeSampler_.id())
+      .texture(slots::kBrdfLut, res.texture(r.lut), linearSampler_.id())
+      .texture(slots::kCloudShadow, res.texture(r.cloudShadow), linearSampler_.id());
+  if (r.aerialIn.valid())
+    bind.texture(slots::kAerialInScatter, res.texture(r.aerialIn), linearSampler_.id())
+        .texture(slots::kAerialTransmittance, res.texture(r.aerialT), linearSampler_.id());
+}
+
 rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureHandle hdr,
                                             const GBufferData& g, const ShadowData& shadow, const AoData& ao,
                                             const IblData& ibl, const CloudShadowData& clouds,
                                             Params params) {
   struct Data {
-    GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, hdr, cloudShadow, aerialIn, aerialT;
+    LightingReads in;
+    rg::TextureHandle hdr;
     rg::BufferHandle cloudParams;
   };
   if (aerialLut_ && !(params.aerial.inScatter.valid() && params.aerial.transmittance.valid()))
@@ -142,43 +181,18 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
-        data.g.albedo = b.read(g.albedo, rg::Usage::Sampled);
-        data.g.normal = b.read(g.normal, rg::Usage::Sampled);
-        data.g.material = b.read(g.material, rg::Usage::Sampled);
-        data.g.depth = b.read(g.depth, rg::Usage::Sampled);
-        data.shadow = b.read(shadow.cascades, rg::Usage::Sampled);
-        data.ao = b.read(ao.ao, rg::Usage::Sampled);
-        data.irradiance = b.read(ibl.irradiance, rg::Usage::Sampled);
-        data.prefiltered = b.read(ibl.prefiltered, rg::Usage::Sampled);
-        data.lut = b.read(ibl.brdfLut, rg::Usage::Sampled);
-        data.cloudShadow = b.read(clouds.map, rg::Usage::Sampled);
+        data.in = declareReads(b, g, shadow, ao, ibl, clouds, aerialLut_ ? &params.aerial : nullptr);
         data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
-        if (aerialLut_) {
-          data.aerialIn = b.read(params.aerial.inScatter, rg::Usage::Sampled);
-          data.aerialT = b.read(params.aerial.transmittance, rg::Usage::Sampled);
-        }
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this, lit = block(params, ibl)](const Data& data, rg::PassResources& res) {
         params_.update(lit);
         program_.use();
         gl::ScopedBindings bind;
-        bind.texture(slots::kAlbedo, res.texture(data.g.albedo))
-            .texture(slots::kNormal, res.texture(data.g.normal))
-            .texture(slots::kMaterial, res.texture(data.g.material))
-            .texture(slots::kDepth, res.texture(data.g.depth))
-            .texture(slots::kAo, res.texture(data.ao), linearSampler_.id())
-            .texture(slots::kShadowMap, res.texture(data.shadow), shadowSampler_.id())
-            .texture(slots::kIrradiance, res.texture(data.irradiance), cubeSampler_.id())
-            .texture(slots::kPrefiltered, res.texture(data.prefiltered), cubeSampler_.id())
-            .texture(slots::kBrdfLut, res.texture(data.lut), linearSampler_.id())
-            .texture(slots::kCloudShadow, res.texture(data.cloudShadow), linearSampler_.id())
-            .uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))
+        bindReads(bind, res, data.in);
+        bind.uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))
             .uniformBuffer(slots::kPassBlock, params_.id())
             .image(slots::kOutImage, res.texture(data.hdr), GL_WRITE_ONLY, GL_RGBA16F);
-        if (aerialLut_)
-          bind.texture(slots::kAerialInScatter, res.texture(data.aerialIn), linearSampler_.id())
-              .texture(slots::kAerialTransmittance, res.texture(data.aerialT), linearSampler_.id());
         const auto& desc = res.desc(data.hdr);
         program_.dispatchCovering(desc.width, desc.height);
       });

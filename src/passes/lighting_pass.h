@@ -42,6 +42,14 @@ static_assert(sizeof(LightingParams) == 32 && offsetof(LightingParams, writeSky)
 // The lighting program's defines (glsl/lighting/deferred_shade.glsl), shared with the merged pass.
 std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount, bool whiteAo);
 
+// What the deferred lighting samples, as a pass declared it: the G-buffer, the shadow map, AO, the IBL
+// maps, the cloud shadow map and the aerial LUT (invalid handles when the program reads none). The
+// DeferredLighting pass and the merged Shading pass (shading_pass.h) both declare and bind it this way.
+struct LightingReads {
+  GBufferData g;
+  rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, cloudShadow, aerialIn, aerialT;
+};
+
 class DeferredLightingPass {
 public:
   // pcfSide: shadow PCF kernel side (4 = 16 taps, 2 = 4 taps; glsl/shadow/cascades.glsl).
@@ -63,6 +71,13 @@ public:
   };
   // The LightingParams block for these params and IBL maps.
   static LightingParams block(const Params& params, const IblData& ibl);
+  // Declares the reads of LightingReads (the cloud block is the caller's: the merged pass binds the
+  // clouds' own); aerial: the aerial LUT, or nullptr for none. bindReads binds them at their units with
+  // this pass's samplers.
+  static LightingReads declareReads(rg::PassBuilder& b, const GBufferData& g, const ShadowData& shadow,
+                                    const AoData& ao, const IblData& ibl, const CloudShadowData& clouds,
+                                    const AerialLutData* aerial);
+  void bindReads(gl::ScopedBindings& bind, rg::PassResources& res, const LightingReads& r) const;
   // The no-cloud-shadow map and zero cloud block as graph imports (clouds off).
   CloudShadowData noCloudShadow(rg::RenderGraph& graph) const;
   // Lights every geometry pixel of hdr (image store) from the G-buffer, shadows, AO, IBL and the

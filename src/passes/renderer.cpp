@@ -72,7 +72,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
   if (options.mergedShading) {
     if (!aerialLut_)
       throw std::invalid_argument("Renderer: mergedShading needs the sky feature with the aerial LUT");
-    shading_ = std::make_unique<ShadingPass>(loader, options.shadowPcfSide, options.cascades.count,
+    shading_ = std::make_unique<ShadingPass>(loader, lighting_, options.shadowPcfSide, options.cascades.count,
                                              !options.features.gtao);
   }
   if (f.clouds) {

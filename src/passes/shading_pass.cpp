@@ -17,19 +17,16 @@ gl::Texture makeNoOverlay() {
 }
 } // namespace
 
-ShadingPass::ShadingPass(const gl::ShaderLoader& loader, int pcfSide, int cascadeCount, bool whiteAo)
-    : program_(gl::Program::compute(loader, "lighting/shading.comp.glsl",
+ShadingPass::ShadingPass(const gl::ShaderLoader& loader, const DeferredLightingPass& lighting, int pcfSide,
+                         int cascadeCount, bool whiteAo)
+    : lighting_(lighting),
+      program_(gl::Program::compute(loader, "lighting/shading.comp.glsl",
                                     lightingDefines(pcfSide, true, cascadeCount, whiteAo))),
-      noOverlay_(makeNoOverlay()),
-      shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},
-                     "shading.shadowCompare"),
-      cubeSampler_({GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "shading.cube"),
-      linearSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE}, "shading.linear") {}
+      noOverlay_(makeNoOverlay()) {}
 
 ShadingPass::Outputs ShadingPass::add(rg::RenderGraph& graph, glm::ivec2 size, const Inputs& in) {
   struct Data {
-    GBufferData g;
-    rg::TextureHandle shadow, ao, irradiance, prefiltered, lut, cloudShadow, aerialIn, aerialT;
+    LightingReads inputs;
     rg::TextureHandle transmittance, skyView, overlay, hdr, lit;
     rg::BufferHandle cloudParams;
   };
@@ -41,18 +38,8 @@ ShadingPass::Outputs ShadingPass::add(rg::RenderGraph& graph, glm::ivec2 size, c
   const Data& d = graph.addPass<Data>(
       "Shading",
       [&](rg::PassBuilder& b, Data& data) {
-        data.g.albedo = b.read(in.gbuffer.albedo, rg::Usage::Sampled);
-        data.g.normal = b.read(in.gbuffer.normal, rg::Usage::Sampled);
-        data.g.material = b.read(in.gbuffer.material, rg::Usage::Sampled);
-        data.g.depth = b.read(in.gbuffer.depth, rg::Usage::Sampled);
-        data.shadow = b.read(in.shadow.cascades, rg::Usage::Sampled);
-        data.ao = b.read(in.ao.ao, rg::Usage::Sampled);
-        data.irradiance = b.read(in.ibl.irradiance, rg::Usage::Sampled);
-        data.prefiltered = b.read(in.ibl.prefiltered, rg::Usage::Sampled);
-        data.lut = b.read(in.ibl.brdfLut, rg::Usage::Sampled);
-        data.cloudShadow = b.read(in.cloudShadow.map, rg::Usage::Sampled);
-        data.aerialIn = b.read(in.aerial.inScatter, rg::Usage::Sampled);
-        data.aerialT = b.read(in.aerial.transmittance, rg::Usage::Sampled);
+        data.inputs = DeferredLightingPass::declareReads(b, in.gbuffer, in.shadow, in.ao, in.ibl,
+                                                         in.cloudShadow, &in.aerial);
         data.transmittance = b.read(in.skyLuts.transmittance, rg::Usage::Sampled);
         data.skyView = b.read(in.skyLuts.skyView, rg::Usage::Sampled);
         // One cloud block serves the cloud shadow lookup and the composite's stride: with clouds it is
@@ -73,19 +60,8 @@ ShadingPass::Outputs ShadingPass::add(rg::RenderGraph& graph, glm::ivec2 size, c
         gizmo_.update(gizmo);
         program_.use();
         gl::ScopedBindings bind;
-        bind.texture(slots::kAlbedo, res.texture(data.g.albedo))
-            .texture(slots::kNormal, res.texture(data.g.normal))
-            .texture(slots::kMaterial, res.texture(data.g.material))
-            .texture(slots::kDepth, res.texture(data.g.depth))
-            .texture(slots::kAo, res.texture(data.ao), linearSampler_.id())
-            .texture(slots::kShadowMap, res.texture(data.shadow), shadowSampler_.id())
-            .texture(slots::kIrradiance, res.texture(data.irradiance), cubeSampler_.id())
-            .texture(slots::kPrefiltered, res.texture(data.prefiltered), cubeSampler_.id())
-            .texture(slots::kBrdfLut, res.texture(data.lut), linearSampler_.id())
-            .texture(slots::kCloudShadow, res.texture(data.cloudShadow), linearSampler_.id())
-            .texture(slots::kAerialInScatter, res.texture(data.aerialIn), linearSampler_.id())
-            .texture(slots::kAerialTransmittance, res.texture(data.aerialT), linearSampler_.id())
-            .texture(slots::kShadingTransmittanceLut, res.texture(data.transmittance))
+        lighting_.bindReads(bind, res, data.inputs);
+        bind.texture(slots::kShadingTransmittanceLut, res.texture(data.transmittance))
             .texture(slots::kShadingSkyViewLut, res.texture(data.skyView))
             .texture(slots::kCloudOverlay, data.overlay.valid() ? res.texture(data.overlay) : noOverlay_.id())
             .uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))

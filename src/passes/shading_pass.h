@@ -25,8 +25,10 @@ namespace terranaut::passes {
 
 class ShadingPass {
 public:
-  // pcfSide, cascadeCount, whiteAo: as DeferredLightingPass's (the aerial LUT is always on here).
-  ShadingPass(const gl::ShaderLoader& loader, int pcfSide, int cascadeCount, bool whiteAo);
+  // pcfSide, cascadeCount, whiteAo: as DeferredLightingPass's (the aerial LUT is always on here);
+  // lighting declares and binds the lighting's inputs (its samplers) and must outlive this object.
+  ShadingPass(const gl::ShaderLoader& loader, const DeferredLightingPass& lighting, int pcfSide,
+              int cascadeCount, bool whiteAo);
 
   struct Inputs {
     GBufferData gbuffer;
@@ -48,9 +50,9 @@ public:
   Outputs add(rg::RenderGraph& graph, glm::ivec2 size, const Inputs& in);
 
 private:
+  const DeferredLightingPass& lighting_;
   gl::Program program_;
   gl::Texture noOverlay_; // 1x1 zero overlay for frames without clouds
-  gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;
   gl::UniformBlock<LightingParams> params_{"shading.lightingParams"};
   gl::UniformBlock<BrushGizmoParams> gizmo_{"shading.gizmoParams"};
 };
