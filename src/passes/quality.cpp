@@ -36,9 +36,9 @@ QualitySettings qualitySettings(Quality q) {
     s.sky.prefilterSamples = 16;
     s.taa.crossNeighbourhood = true; // 5-tap clip box, bilinear history: 11 fetches instead of 25
     s.renderScale = 0.7f;            // half the pixels: the frame is mostly per-pixel work on llvmpipe
-    // One full-screen pass instead of four (sky, lighting, gizmo, cloud composite): each costs ~18 ns
-    // a pixel on llvmpipe whatever it computes (src/passes/shading_pass.h).
-    s.mergedShading = true;
+    // mergedShading stays off: llvmpipe runs every branch of a shader for every pixel (masked SIMD), so
+    // one pass doing sky, lighting, gizmo and composite paid the sky for geometry pixels and the gizmo
+    // for the whole screen, and measured no faster than the four passes (README "Quality presets").
     break;
   case Quality::Medium:
     s.shadowCascades = 3;
@@ -112,8 +112,6 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
     std::snprintf(buf, sizeof buf, "Aerial perspective: %d steps per pixel; sky-view LUT %d steps",
                   s.atmosphere.aerialSteps, s.atmosphere.skyViewSteps);
   out.emplace_back(buf);
-  out.emplace_back(s.mergedShading ? "Shading: sky, lighting, gizmo and cloud composite in one pass"
-                                   : "Shading: sky, lighting, gizmo and clouds as separate passes");
   std::snprintf(buf, sizeof buf, "IBL bake: %dx%d panorama, %d prefilter samples", s.sky.panoramaWidth,
                 s.sky.panoramaWidth / 2, s.sky.prefilterSamples);
   out.emplace_back(buf);

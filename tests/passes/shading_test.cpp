@@ -1,7 +1,7 @@
-// The low preset's merged Shading pass (src/passes/shading_pass.h) against the separate Sky,
-// DeferredLighting, BrushGizmo and Clouds.composite passes it replaces: the same image within the
-// golden tolerance (below and above the cloud layer, with the brush, without clouds, every debug
-// view), the same metered exposure, the pass order, and a gizmo that stays under the clouds.
+// The merged Shading pass (src/passes/shading_pass.h; RendererOptions::mergedShading) against the separate
+// Sky, DeferredLighting, BrushGizmo and Clouds.composite passes it replaces: the same image within the golden
+// tolerance (below and above the cloud layer, with the brush, without clouds, every debug view), the same
+// metered exposure, the pass order, and a gizmo that stays under the clouds.
 #include "lighting_scene.h"
 
 #include "app/image_diff.h"
@@ -23,7 +23,8 @@ using passes::DebugView;
 using passes::RendererOptions;
 
 // The low preset's renderer set-up on the lighting scene (one planet-fitted cascade, 2x2 PCF, white
-// AO, quarter-resolution clouds, the froxel aerial LUT), merged or not. TAA off: frames compare exactly.
+// AO, quarter-resolution clouds, the froxel aerial LUT) with the merged pass or the separate ones (what
+// the preset runs). TAA off: frames compare exactly.
 RendererOptions lowOptions(bool merged, float coverage = 0.6f) {
   const passes::QualitySettings q = passes::qualitySettings(passes::Quality::Low);
   RendererOptions o = LightingScene::makeOptions();
@@ -39,7 +40,6 @@ RendererOptions lowOptions(bool merged, float coverage = 0.6f) {
   o.clouds.coverage = coverage;
   o.bloom = q.bloom;
   o.renderScale = q.renderScale;
-  EXPECT_TRUE(q.mergedShading);
   o.mergedShading = merged;
   return o;
 }
