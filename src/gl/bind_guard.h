@@ -1,7 +1,8 @@
 // BindGuard: a debug check on every GL entry point that binds or attaches a texture or buffer by name
 // (texture/image units, indexed and plain buffer targets, vertex/element buffers, framebuffer
-// attachments). While a ScopedBindGuard is alive, glad's function pointers for those calls go
-// through a wrapper that asks the guard about each non-zero name before forwarding; raw calls and
+// attachments), and on the calls that name one directly without binding it (texture and buffer clears,
+// copies, uploads and read-backs). While a ScopedBindGuard is alive, glad's function pointers for those calls
+// go through a wrapper that asks the guard about each non-zero name before forwarding; raw calls and
 // ScopedBindings (gl/bindings.h) are caught alike. The render graph installs one per pass
 // (render_graph/bind_check.h) so a pass binds only the graph resources it declared.
 #pragma once

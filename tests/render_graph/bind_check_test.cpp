@@ -1,6 +1,7 @@
 // The bind check (render_graph/bind_check.h): a pass that binds or attaches a graph resource its setup
-// did not declare fails with a message naming the pass and the resource, through ScopedBindings and
-// raw glBind* alike; declared resources and a pass's private objects pass; off, nothing is checked.
+// did not declare (or clears, copies or uploads by name) fails with a message naming the pass and the
+// resource, through ScopedBindings and raw glBind* alike; declared resources and a pass's private objects
+// pass; off, nothing is checked.
 #include "common/gl_test_context.h"
 #include "gl/bind_guard.h"
 #include "gl/bindings.h"
@@ -110,6 +111,33 @@ TEST(BindCheck, UndeclaredGraphTextureFailsThePass) {
   EXPECT_NE(raw.find("glBindImageTexture"), std::string::npos) << raw;
   EXPECT_EQ(glad_glBindImageTexture, realBind) << "a failing pass must still restore the entry points";
   glBindTextureUnit(2, 0);
+  EXPECT_NO_GL_ERRORS();
+}
+
+// Calls that name a texture without binding it (clear, copy, upload, read-back) are checked too: a clear
+// or copy into an undeclared graph texture is as much a hazard as a bind.
+TEST(BindCheck, UndeclaredGraphTextureNamedByClearOrCopyFailsThePass) {
+  REQUIRE_GL();
+  const GLubyte zero[4] = {};
+  const std::string clear =
+      run(true, [&](GLuint, GLuint b, GLuint) { glClearTexImage(b, 0, GL_RGBA, GL_UNSIGNED_BYTE, zero); });
+  EXPECT_NE(clear.find("pass 'Consumer' binds graph texture 'b'"), std::string::npos) << clear;
+  EXPECT_NE(clear.find("glClearTexImage"), std::string::npos) << clear;
+  const std::string copy = run(true, [](GLuint a, GLuint b, GLuint) {
+    glCopyImageSubData(a, GL_TEXTURE_2D, 0, 0, 0, 0, b, GL_TEXTURE_2D, 0, 0, 0, 0, 4, 4, 1);
+  });
+  EXPECT_NE(copy.find("glCopyImageSubData (destination)"), std::string::npos) << copy;
+  const std::string upload = run(true, [&](GLuint, GLuint b, GLuint) {
+    glTextureSubImage2D(b, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, zero);
+  });
+  EXPECT_NE(upload.find("glTextureSubImage2D"), std::string::npos) << upload;
+  // Declared and private textures may be named freely.
+  EXPECT_EQ(run(true,
+                [&](GLuint a, GLuint, GLuint mine) {
+                  glClearTexImage(mine, 0, GL_RGBA, GL_UNSIGNED_BYTE, zero);
+                  glCopyImageSubData(a, GL_TEXTURE_2D, 0, 0, 0, 0, mine, GL_TEXTURE_2D, 0, 0, 0, 0, 4, 4, 1);
+                }),
+            "");
   EXPECT_NO_GL_ERRORS();
 }
 
