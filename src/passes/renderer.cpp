@@ -16,6 +16,14 @@
 namespace terranaut::passes {
 
 namespace {
+// The frame's runtime bounds the frames queued ahead of the GPU to one less than the timer ring, so
+// every timestamp pair has landed when its slot is read (render_graph.h, RuntimeOptions).
+rg::RuntimeOptions frameRuntimeOptions(rg::TimingMode timing) {
+  rg::RuntimeOptions o{timing};
+  o.framesInFlight = o.timerFrames - 1;
+  return o;
+}
+
 glm::ivec2 scaledSize(glm::ivec2 size, float scale) {
   if (!(scale > 0.0f && scale <= 1.0f))
     throw std::invalid_argument("Renderer: renderScale must be in (0, 1]");
@@ -46,7 +54,7 @@ bool hasPolygonOffsetClamp() {
 Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOptions options)
     : options_(options), size_(size), renderSize_(scaledSize(size, options.renderScale)),
       backend_(options.timing == rg::TimingMode::GpuQueries),
-      runtime_(backend_, rg::RuntimeOptions{options.timing}),
+      runtime_(backend_, frameRuntimeOptions(options.timing)),
       viewUbo_(gl::BufferDesc{sizeof(ViewUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.viewUbo"}),
       shadowUbo_(
           gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),

@@ -33,6 +33,12 @@ public:
 
   virtual void finish() = 0; // glFinish, for the FinishCpu timing mode
   virtual void beginFrame() {}
+
+  // Frame pacing (RuntimeOptions::framesInFlight): a fence after a frame's commands, and a client wait
+  // for it. Ids are the backend's; 0 is "no fence" and waiting on it returns at once.
+  virtual std::uint32_t insertFence() { return 0; }
+  virtual void waitFence(std::uint32_t fence) { (void)fence; }
+  virtual void destroyFence(std::uint32_t fence) { (void)fence; }
 };
 
 } // namespace terranaut::render_graph

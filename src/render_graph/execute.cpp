@@ -36,6 +36,7 @@ void RenderGraph::execute() {
   const std::vector<std::uint64_t> graphNames =
       guard ? PassBindCheck::frameNames(*this) : std::vector<std::uint64_t>{};
 
+  runtime_.paceFrame();
   backend.beginFrame();
   if (gpuQueries)
     runtime_.timers().beginFrame(stats, frameStats);
@@ -79,6 +80,7 @@ void RenderGraph::execute() {
   for (Carry& c : carryOut_)
     runtime_.carry(c.kind, c.id, std::move(c.hazards));
   carryOut_.clear();
+  runtime_.endFrame();
   runtime_.countFrame();
 }
 

@@ -58,4 +58,20 @@ std::uint64_t GlBackend::queryResultNs(std::uint32_t query) {
   return ns;
 }
 
+std::uint32_t GlBackend::insertFence() {
+  const std::uint32_t id = nextFence_++;
+  fences_.emplace(id, gl::Fence::insert());
+  return id;
+}
+
+void GlBackend::waitFence(std::uint32_t fence) {
+  auto it = fences_.find(fence);
+  if (it == fences_.end())
+    return;
+  // A GPU frame that takes a second means a hung or lost device; pacing then gives up rather than
+  // hanging the loop (the next GL call reports the loss).
+  constexpr std::uint64_t kTimeoutNs = 1'000'000'000;
+  (void)it->second.wait(kTimeoutNs);
+}
+
 } // namespace terranaut::render_graph

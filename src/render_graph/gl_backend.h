@@ -32,9 +32,14 @@ public:
   bool queryAvailable(std::uint32_t query) override;
   std::uint64_t queryResultNs(std::uint32_t query) override;
   void finish() override { glFinish(); }
+  std::uint32_t insertFence() override;
+  void waitFence(std::uint32_t fence) override;
+  void destroyFence(std::uint32_t fence) override { fences_.erase(fence); }
 
 private:
   bool timestamps_;
+  std::uint32_t nextFence_ = 1;
+  std::unordered_map<std::uint32_t, gl::Fence> fences_;
   std::unordered_map<std::uint32_t, gl::Texture> textures_;
   std::unordered_map<std::uint32_t, gl::Buffer> buffers_;
   std::unordered_map<std::uint32_t, gl::Query> queries_;

@@ -1,6 +1,8 @@
 // NullBackend: bookkeeping only; see null_backend.h.
 #include "render_graph/null_backend.h"
 
+#include <algorithm>
+
 namespace terranaut::render_graph {
 
 std::uint32_t NullBackend::createTexture(const TextureDesc&, std::string_view) {
@@ -49,7 +51,18 @@ bool NullBackend::queryAvailable(std::uint32_t query) {
   auto it = queries_.find(query);
   if (it == queries_.end() || !it->second.written)
     return false;
-  return frame >= it->second.writtenFrame + static_cast<std::uint64_t>(queryLatencyFrames);
+  return it->second.writtenFrame <= framesCompleteThrough ||
+         frame >= it->second.writtenFrame + static_cast<std::uint64_t>(queryLatencyFrames);
+}
+std::uint32_t NullBackend::insertFence() {
+  const std::uint32_t id = nextId_++;
+  fences_[id] = frame;
+  return id;
+}
+void NullBackend::waitFence(std::uint32_t fence) {
+  ++fenceWaits;
+  if (auto it = fences_.find(fence); it != fences_.end())
+    framesCompleteThrough = std::max(framesCompleteThrough, it->second);
 }
 std::uint64_t NullBackend::queryResultNs(std::uint32_t query) {
   if (!queryAvailable(query))

@@ -35,6 +35,11 @@ public:
 
   void finish() override { ++finishCalls; }
   void beginFrame() override { ++frame; }
+  // A fence stands for "the GPU finished frame F": waiting on it makes every query of frames <= F
+  // available, however large queryLatencyFrames is.
+  std::uint32_t insertFence() override;
+  void waitFence(std::uint32_t fence) override;
+  void destroyFence(std::uint32_t fence) override { fences_.erase(fence); }
 
   // Knobs and observations for tests.
   bool recordEvents = true;
@@ -48,6 +53,8 @@ public:
   int finishCalls = 0;
   int resultReadsBeforeAvailable = 0; // must stay 0: reading early would stall a real GPU
   std::uint64_t frame = 0;
+  int fenceWaits = 0;
+  std::uint64_t framesCompleteThrough = 0; // 0: none yet; frames count from 1 (beginFrame)
 
 private:
   struct QueryState {
@@ -58,6 +65,7 @@ private:
   std::uint32_t nextId_ = 1;
   std::uint64_t clockNs_ = 0;
   std::unordered_map<std::uint32_t, QueryState> queries_;
+  std::unordered_map<std::uint32_t, std::uint64_t> fences_; // fence -> the frame it follows
 };
 
 } // namespace terranaut::render_graph

@@ -2,6 +2,7 @@
 // PassResources lookups and introspection. compile.cpp and execute.cpp hold the rest.
 #include "render_graph/render_graph.h"
 
+#include <algorithm>
 #include <atomic>
 
 namespace terranaut::render_graph {
@@ -15,7 +16,31 @@ const char* kindName(ResourceKind k) {
 
 GraphRuntime::GraphRuntime(Backend& backend, RuntimeOptions options)
     : backend_(backend), pool_(backend, options.poolMaxIdleFrames), timers_(backend, options.timerFrames),
-      stats_(options.statsHistory), timing_(options.timing), bindGuard_(options.bindGuard) {}
+      stats_(options.statsHistory), timing_(options.timing), bindGuard_(options.bindGuard),
+      frameFences_(static_cast<std::size_t>(std::max(options.framesInFlight, 0)), 0u) {}
+
+GraphRuntime::~GraphRuntime() {
+  for (std::uint32_t f : frameFences_)
+    if (f)
+      backend_.destroyFence(f);
+}
+
+void GraphRuntime::paceFrame() {
+  if (frameFences_.empty())
+    return;
+  if (std::uint32_t& f = frameFences_[fenceHead_]; f) {
+    backend_.waitFence(f);
+    backend_.destroyFence(f);
+    f = 0;
+  }
+}
+
+void GraphRuntime::endFrame() {
+  if (frameFences_.empty())
+    return;
+  frameFences_[fenceHead_] = backend_.insertFence();
+  fenceHead_ = (fenceHead_ + 1) % frameFences_.size();
+}
 
 const std::vector<CarriedHazard>* GraphRuntime::carried(ResourceKind kind, std::uint32_t id) const {
   auto it = carried_.find(key(kind, id));

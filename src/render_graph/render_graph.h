@@ -34,7 +34,12 @@ bool bindGuardFromEnv();
 
 struct RuntimeOptions {
   TimingMode timing = TimingMode::GpuQueries;
-  int timerFrames = 4;       // frames in flight in the timer ring
+  int timerFrames = 4; // frames in flight in the timer ring
+  // At most this many frames queued ahead of the GPU: execute() waits on the fence of the frame that
+  // many frames back before recording. The frame's runtime uses timerFrames - 1, so a timer slot's
+  // queries have landed when it comes round (a fast CPU on a GPU driver otherwise queues frames until
+  // every timestamp is dropped). 0: unbounded (immediate graphs, tests of the ring alone).
+  int framesInFlight = 0;
   int poolMaxIdleFrames = 3; // pooled objects unused this long are freed
   std::size_t statsHistory = 512;
   bool bindGuard = bindGuardFromEnv(); // fail a pass that binds a graph resource it did not declare
@@ -71,6 +76,13 @@ public:
   void setBindGuard(bool on) { bindGuard_ = on; }
   std::uint64_t framesExecuted() const { return frames_; }
   void countFrame() { ++frames_; }
+  // Frame pacing (RuntimeOptions::framesInFlight): paceFrame() before recording a frame waits for
+  // the frame framesInFlight back; endFrame() fences the one just recorded.
+  void paceFrame();
+  void endFrame();
+  ~GraphRuntime();
+  GraphRuntime(const GraphRuntime&) = delete;
+  GraphRuntime& operator=(const GraphRuntime&) = delete;
 
   // Per mip level (one entry for buffers); nullptr when no executed graph touched the object.
   const std::vector<CarriedHazard>* carried(ResourceKind kind, std::uint32_t id) const;
@@ -93,6 +105,8 @@ private:
   TimingMode timing_;
   bool bindGuard_;
   std::uint64_t frames_ = 0;
+  std::vector<std::uint32_t> frameFences_; // ring of framesInFlight fences, 0 = none yet
+  std::size_t fenceHead_ = 0;
 };
 
 class RenderGraph;

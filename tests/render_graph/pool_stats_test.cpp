@@ -185,6 +185,22 @@ TEST(PassStats, QueriesSlowerThanTheRingAreDroppedNotWaitedFor) {
   EXPECT_LE(backend.liveQueries, 3 * 4);          // the ring reuses its queries
 }
 
+// A GPU far behind the CPU (a discrete driver with no vsync queues frames): with framesInFlight one
+// less than the ring, execute() waits for the frame that far back, so its slot's queries have landed
+// when the slot comes round and nothing is dropped.
+TEST(PassStats, BoundedFramesInFlightHarvestEveryTimerWhenTheGpuLags) {
+  NullBackend backend;
+  backend.queryLatencyFrames = 100;
+  GraphRuntime runtime(backend, RuntimeOptions{.timerFrames = 4, .framesInFlight = 3});
+  for (int i = 0; i < 10; ++i)
+    timedFrame(runtime);
+  EXPECT_EQ(backend.resultReadsBeforeAvailable, 0);
+  EXPECT_EQ(runtime.timers().dropped(), 0u);
+  EXPECT_EQ(runtime.stats().summary("p0").gpu.samples, 6u); // frames 0..5's slots came round
+  EXPECT_EQ(backend.fenceWaits, 10 - 3);                    // frames 3..9 waited for frames 0..6
+  EXPECT_EQ(backend.framesCompleteThrough, 7u);             // frame numbers count from 1
+}
+
 TEST(PassStats, FinishModeTimesWithGlFinishAndNoQueries) {
   NullBackend backend;
   GraphRuntime runtime(backend, RuntimeOptions{.timing = TimingMode::FinishCpu});

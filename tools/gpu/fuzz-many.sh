@@ -4,7 +4,8 @@
 # runs PROCS independent libFuzzer processes of each HARNESS (fuzz_<name>, run through RUNNER, e.g.
 # .gpu/run) for SECONDS, each with its own -seed and scratch corpus, over the committed seeds
 # (tests/fuzz/corpus/<name> plus the folders tests/fuzz/seeds.txt lists for it), then prints per
-# harness the executions summed over its processes and any crash. Crashes land in $OUT/fuzz/artifacts/.
+# harness the executions summed over its processes and any crash. Crashes land in $OUT/fuzz/artifacts/;
+# the logs and artifacts are also packed into $OUT/fuzz.tar.gz (the device returns at most 8 files).
 # FUZZ_MAX_LEN=N caps input length (-max_len) for more executions per second (the Khronos seeds are
 # up to 240 KB; the broken corpus is small).
 set -u
@@ -42,3 +43,4 @@ for n in "$@"; do
   echo "fuzz-many: $n: $total executions in $procs processes x ${secs} s; processes with a finding: $crashed"
 done
 ls "$out/artifacts"
+tar -C "$out" -czf "${OUT:-/tmp}/fuzz.tar.gz" .
