@@ -17,7 +17,9 @@ for line in open(sys.argv[1]):
     if j.get("item") == "startup":
         print("  startup %.0f ms wall, %.0f ms cpu, cache %s" % (j["total_wall_ms"], j["total_cpu_ms"], j.get("program_cache")))
     elif "passes" in j:
-        print("  frame median %.2f ms p95 %.2f ms (%s)" % (j["frame"]["cpu_ms_median"], j["frame"]["cpu_ms_p95"], j["timing"]))
+        f = j["frame"]  # gpu: the timestamp span of the frame; cpu: recording it
+        print("  frame gpu median %.2f ms p95 %.2f ms over %d of %d frames; cpu %.2f ms (%s)" % (
+            f["gpu_ms_median"], f["gpu_ms_p95"], f["gpu_samples"], f["samples"], f["cpu_ms_median"], j["timing"]))
 ' "$1"
 }
 for q in low medium high; do
