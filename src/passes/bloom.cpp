@@ -35,7 +35,7 @@ int Bloom::levelCount(glm::ivec2 size, int maxLevels) {
   return std::max(n, 1);
 }
 
-rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
+BloomData Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
   const glm::ivec2 size{graph.desc(hdr).width, graph.desc(hdr).height};
   const int levels = levelCount(size, settings_.maxLevels);
   const glm::ivec2 half = glm::max(size / 2, glm::ivec2(1));
@@ -115,6 +115,11 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
     accumulated = up;
   }
 
+  return BloomData{accumulated, s.intensity, 1.0f / static_cast<float>(levels)};
+}
+
+rg::TextureHandle Bloom::mix(rg::RenderGraph& graph, rg::TextureHandle hdr, const BloomData& bloom) {
+  const glm::ivec2 size{graph.desc(hdr).width, graph.desc(hdr).height};
   struct MixData {
     rg::TextureHandle hdr, bloom, out;
   };
@@ -122,19 +127,17 @@ rg::TextureHandle Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
       "Bloom.mix",
       [&](rg::PassBuilder& b, MixData& d) {
         d.hdr = b.read(hdr, rg::Usage::Sampled);
-        d.bloom = b.read(accumulated, rg::Usage::Sampled, rg::Subresource::mip(0)); // textureLod 0
+        d.bloom = b.read(bloom.chain, rg::Usage::Sampled, rg::Subresource::mip(0)); // textureLod 0
         d.out = b.write(b.create("hdr.bloom", {GL_TEXTURE_2D, GL_RGBA16F, size.x, size.y, 1, 1}),
                         rg::Usage::StorageWrite);
       },
-      [this, levels, s](const MixData& d, rg::PassResources& res) {
+      [this, w = BloomMixParams{bloom.intensity, bloom.invLevels, {}}](const MixData& d,
+                                                                       rg::PassResources& res) {
         mix_.use();
         gl::ScopedBindings bind;
         bind.texture(slots::kHdr, res.texture(d.hdr));
         bind.texture(slots::kBloomChain, res.texture(d.bloom), sampler_.id());
-        BloomMixParams p;
-        p.intensity = s.intensity;
-        p.invLevels = 1.0f / static_cast<float>(levels);
-        mixParams_.update(p);
+        mixParams_.update(w);
         bind.uniformBuffer(slots::kPassBlock, mixParams_.id());
         bind.image(slots::kOutImage, res.texture(d.out), GL_WRITE_ONLY, GL_RGBA16F);
         mix_.dispatchCovering(res.desc(d.out).width, res.desc(d.out).height);

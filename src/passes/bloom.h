@@ -1,6 +1,7 @@
 // Bloom: threshold-free, energy-conserving bloom (Jimenez, "Next Generation Post Processing in Call of
 // Duty: Advanced Warfare", 2014) after TAA: 13-tap downsample chain to ~1/32
-// res (Karis average on the first mip), 3x3 tent upsample-and-accumulate, lerp into the HDR.
+// res (Karis average on the first mip), 3x3 tent upsample-and-accumulate; the lerp into the HDR is
+// done by the composite (glsl/post/bloom_mix.glsl), or by Bloom.mix for the debug views.
 #pragma once
 #include "gl/bindings.h"
 #include "gl/objects.h"
@@ -22,8 +23,11 @@ struct BloomSettings {
 class Bloom {
 public:
   explicit Bloom(const gl::ShaderLoader& loader, BloomSettings settings = {});
-  // Reads hdr, returns a new HDR texture of its size with the bloom mixed in.
-  rg::TextureHandle add(rg::RenderGraph& graph, rg::TextureHandle hdr);
+  // Reads hdr, returns the accumulated chain (half its size) and the mix weights.
+  BloomData add(rg::RenderGraph& graph, rg::TextureHandle hdr);
+  // The Bloom.mix pass: a new HDR texture of hdr's size with the bloom mixed in (the debug views, and
+  // the tests' reference for the composite's fold).
+  rg::TextureHandle mix(rg::RenderGraph& graph, rg::TextureHandle hdr, const BloomData& bloom);
   BloomSettings& settings() { return settings_; }
   // Levels of the chain for a render size: halvings from 1/2 while both sides stay >= 2.
   static int levelCount(glm::ivec2 size, int maxLevels);

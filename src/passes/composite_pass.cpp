@@ -22,24 +22,34 @@ rg::TextureHandle CompositePass::add(rg::RenderGraph& graph, DebugView view, con
 rg::TextureHandle CompositePass::addComposite(rg::RenderGraph& graph, const FrameResources& frame,
                                               rg::TextureHandle output) {
   struct Data {
-    rg::TextureHandle hdr, out;
+    rg::TextureHandle hdr, bloom, out;
     rg::BufferHandle exposure;
   };
   const Data& d = graph.addPass<Data>(
       "Composite",
       [&](rg::PassBuilder& b, Data& data) {
         data.hdr = b.read(frame.hdr, rg::Usage::Sampled);
+        if (frame.bloom.chain.valid()) // textureLod 0 of the chain
+          data.bloom = b.read(frame.bloom.chain, rg::Usage::Sampled, rg::Subresource::mip(0));
         data.exposure = b.read(frame.exposure.exposure, rg::Usage::SsboRead);
         data.out = b.write(output, rg::Usage::StorageWrite);
         b.sideEffect();
       },
-      [this](const Data& data, rg::PassResources& res) {
+      [this, bloom = frame.bloom](const Data& data, rg::PassResources& res) {
         composite_.use();
         gl::ScopedBindings bind;
-        // The linear sampler is the upsample when the render scale is below 1.
+        // The linear sampler is the upsample when the render scale is below 1, and the bloom
+        // chain's (half the render size) always.
         bind.texture(slots::kHdr, res.texture(data.hdr), linearSampler_.id())
             .storageBuffer(slots::kExposureState, res.buffer(data.exposure))
             .image(slots::kOutImage, res.texture(data.out), GL_WRITE_ONLY, GL_RGBA8);
+        BloomMixParams mix; // intensity 0: the shader samples no chain
+        if (data.bloom.valid()) {
+          bind.texture(slots::kBloomChain, res.texture(data.bloom), linearSampler_.id());
+          mix = {bloom.intensity, bloom.invLevels, {}};
+        }
+        bloomParams_.update(mix);
+        bind.uniformBuffer(slots::kPassBlock, bloomParams_.id());
         const auto& desc = res.desc(data.out);
         composite_.dispatchCovering(desc.width, desc.height);
       });

@@ -1,5 +1,5 @@
-// CompositePass: the last pass of the frame, exposure x HDR -> tonemap -> sRGB into the imported
-// RGBA8 output; or, for --view, the debug-view pass that shows one intermediate instead.
+// CompositePass: the last pass of the frame, (HDR + bloom) x exposure -> tonemap -> sRGB into the
+// imported RGBA8 output; or, for --view, the debug-view pass that shows one intermediate instead.
 #pragma once
 #include "gl/bindings.h"
 #include "gl/objects.h"
@@ -18,8 +18,8 @@ public:
     float litExposure = 1.0f; // --view lit: HDR x this
     bool hasSky = false;      // a sky pass wrote the HDR's depth == 0 pixels: --view sky shows them
   };
-  // Final: frame.hdr x frame.exposure, tonemapped; other views: the intermediate they name. Writes
-  // `output` (imported, RGBA8) and returns its new version.
+  // Final: frame.hdr with frame.bloom mixed in (when valid) x frame.exposure, tonemapped; other views: the
+  // intermediate they name. Writes `output` (imported, RGBA8) and returns its new version.
   rg::TextureHandle add(rg::RenderGraph& graph, DebugView view, const FrameResources& frame,
                         rg::TextureHandle output, Params params);
 
@@ -31,6 +31,7 @@ private:
   gl::Program composite_, debug_;
   gl::Sampler shadowSampler_, linearSampler_;
   gl::UniformBlock<DebugViewParams> debugParams_{"debugView.params"};
+  gl::UniformBlock<BloomMixParams> bloomParams_{"composite.bloomParams"};
 };
 
 } // namespace terranaut::passes

@@ -8,6 +8,7 @@
 #include "passes/renderer.h"
 
 #include <optional>
+#include <utility>
 
 namespace terranaut::passes {
 
@@ -51,8 +52,11 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
 
   if (taa_)
     hdr = taa_->add(g, hdr, f.gbuffer, in); // resolves the jitter; passes through when !in.taa
-  if (bloom_)
-    hdr = bloom_->add(g, hdr);
+  if (bloom_) { // the composite mixes the chain in; the debug views show the mixed HDR
+    f.bloom = bloom_->add(g, hdr);
+    if (in.view != DebugView::Final)
+      hdr = bloom_->mix(g, hdr, std::exchange(f.bloom, {}));
+  }
   f.hdr = hdr;
 
   f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),

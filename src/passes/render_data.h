@@ -55,6 +55,15 @@ struct IblData {
   float intensity = 1.0f;
 };
 
+// The bloom chain's finest accumulated level (half the render size, the sum of every level's blur)
+// and its mix weights (Bloom::add). The composite adds it (glsl/post/bloom_mix.glsl); chain is invalid
+// without bloom.
+struct BloomData {
+  rg::TextureHandle chain;
+  float intensity = 0.0f; // lerp weight of the bloom image
+  float invLevels = 1.0f; // 1 / level count: the chain holds the sum of the levels
+};
+
 // Persistent exposure SSBO (glsl/exposure/exposure_layout.glsl) and the histogram it was metered from.
 struct ExposureData {
   rg::BufferHandle exposure;
@@ -91,7 +100,8 @@ struct FrameResources {
   rg::TextureHandle hdrLit;    // HDR after sky + lighting: what the exposure meters
   ExposureData exposure;
   rg::TextureHandle hdrScene; // after gizmo, aerial perspective and clouds: TAA's input
-  rg::TextureHandle hdr;      // after TAA and bloom: the composite's input
+  rg::TextureHandle hdr;      // after TAA (and the bloom mix in debug views): the composite's input
+  BloomData bloom;            // the chain the composite adds (invalid in debug views and without bloom)
   rg::TextureHandle output;   // RGBA8 sRGB-encoded, imported, presented
 };
 

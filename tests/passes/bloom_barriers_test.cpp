@@ -25,7 +25,8 @@ TEST(BloomBarriers, EveryLevelPassGetsTheFetchBarrierOfTheLevelBefore) {
   passes::Bloom bloom(shaderLoader());
   ASSERT_EQ(passes::Bloom::levelCount({kN, kN}, bloom.settings().maxLevels), 5);
   rg::RenderGraph graph(runtime);
-  graph.present(bloom.add(graph, graph.importTexture("hdr", hdr.desc(), hdr.id())));
+  const rg::TextureHandle in = graph.importTexture("hdr", hdr.desc(), hdr.id());
+  graph.present(bloom.mix(graph, in, bloom.add(graph, in))); // the mix as the debug views run it
   graph.compile();
   const std::vector<std::string> want = {"Bloom.downsample",
                                          "Bloom.downsample.mip1",

@@ -1,6 +1,7 @@
 // Bloom tests on synthetic HDR images through a bare graph: a bright block spreads symmetrically and
 // falls off with distance, the chain conserves energy, the default intensity is a small lerp; and
-// the TAA -> bloom chain runs before the composite in the Renderer with zero GL errors.
+// the TAA -> bloom chain runs before the composite (which mixes it in) in the Renderer with zero GL
+// errors.
 #include "lighting_scene.h"
 
 #include "passes/bloom.h"
@@ -32,7 +33,8 @@ std::vector<float> runBloom(const std::vector<float>& in, passes::BloomSettings 
   rg::GraphRuntime runtime(backend, rg::RuntimeOptions{rg::TimingMode::Off});
   passes::Bloom bloom(shaderLoader(), settings);
   rg::RenderGraph graph(runtime);
-  const rg::TextureHandle bloomed = bloom.add(graph, graph.importTexture("hdr", hdr.desc(), hdr.id()));
+  const rg::TextureHandle src = graph.importTexture("hdr", hdr.desc(), hdr.id());
+  const rg::TextureHandle bloomed = bloom.mix(graph, src, bloom.add(graph, src));
   std::vector<float> out(in.size(), -1.0f);
   struct Data {
     rg::TextureHandle t;
@@ -146,9 +148,13 @@ TEST(Bloom, TaaThenBloomRunBeforeTheComposite) {
   auto pos = [&](const char* name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
   EXPECT_LT(pos("TAA"), pos("Bloom.downsample"));
   EXPECT_LT(pos("Bloom.downsample"), pos("Bloom.upsample"));
-  EXPECT_LT(pos("Bloom.upsample"), pos("Bloom.mix"));
-  EXPECT_LT(pos("Bloom.mix"), pos("Composite"));
+  EXPECT_LT(pos("Bloom.upsample"), pos("Composite")); // the composite mixes the chain in
   EXPECT_LT(pos("Composite"), static_cast<std::ptrdiff_t>(order.size()));
+  EXPECT_EQ(pos("Bloom.mix"), static_cast<std::ptrdiff_t>(order.size())) << "no full-res bloomed HDR";
+  // The debug views show the HDR with the bloom mixed in, as before the fold.
+  s.render(passes::DebugView::Lit);
+  const std::vector<std::string> debug = s.renderer.lastExecutionOrder();
+  EXPECT_NE(std::find(debug.begin(), debug.end(), "Bloom.mix"), debug.end());
   EXPECT_NO_GL_ERRORS();
 }
 

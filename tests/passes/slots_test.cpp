@@ -118,6 +118,9 @@ TEST(Slots, ShadersSampleAtTheNamedUnits) {
   EXPECT_EQ(samplerUnit(taa, "uHistory"), GLint(slots::kTaaHistory));
   EXPECT_EQ(samplerUnit(taa, "uMotion"), GLint(slots::kMotion));
   EXPECT_EQ(samplerUnit(taa, "uDepth"), GLint(slots::kDepth));
+  const gl::Program composite = gl::Program::compute(shaderLoader(), "composite/composite.comp.glsl");
+  EXPECT_EQ(samplerUnit(composite, "uHdr"), GLint(slots::kHdr));
+  EXPECT_EQ(samplerUnit(composite, "uBloom"), GLint(slots::kBloomChain));
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -205,13 +208,16 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
   EXPECT_EQ(up.offsets, (std::map<std::string, GLint>{{"uLowLod", o(offsetof(BloomUpParams, lowLod))},
                                                       {"uBaseLod", o(offsetof(BloomUpParams, baseLod))},
                                                       {"uHasBase", o(offsetof(BloomUpParams, hasBase))}}));
-  const BlockLayout mix =
-      blockLayout("post/bloom_mix.comp.glsl", "BloomMixParams", {"uIntensity", "uInvLevels"});
-  EXPECT_EQ(mix.binding, GLint(slots::kPassBlock));
-  EXPECT_EQ(mix.size, o(sizeof(BloomMixParams)));
-  EXPECT_EQ(mix.offsets,
-            (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
-                                          {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}));
+  // The mix pass and the composite that folds the mix in share the block (glsl/post/bloom_mix.glsl).
+  for (const char* shader : {"post/bloom_mix.comp.glsl", "composite/composite.comp.glsl"}) {
+    const BlockLayout mix = blockLayout(shader, "BloomMixParams", {"uIntensity", "uInvLevels"});
+    EXPECT_EQ(mix.binding, GLint(slots::kPassBlock)) << shader;
+    EXPECT_EQ(mix.size, o(sizeof(BloomMixParams))) << shader;
+    EXPECT_EQ(mix.offsets,
+              (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
+                                            {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}))
+        << shader;
+  }
   EXPECT_NO_GL_ERRORS();
 }
 
