@@ -1,8 +1,9 @@
 #version 450 core
 // TAA resolve: reproject the history with the G-buffer motion (dilated to the closest depth in 3x3),
 // clip it to the current 3x3 neighbourhood's variance box in YCoCg, blend 1/(1+luma)-weighted.
-// TAA_CROSS (the low preset) reads a 5-tap cross instead of the 3x3 block and one bilinear history tap
-// instead of the 5-tap Catmull-Rom: 11 fetches per pixel instead of 25.
+// TAA_CROSS (the low preset) reads a 5-tap cross instead of the 3x3 block, reprojects with the
+// centre's own motion (no depth dilation) and takes one bilinear history tap instead of the 5-tap
+// Catmull-Rom: 7 fetches per pixel instead of 25.
 #include "lib/compute.glsl"
 #include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
@@ -77,8 +78,10 @@ void main() {
     m2 += c * c;
     lo = min(lo, c);
     hi = max(hi, c);
+#ifndef TAA_CROSS // the low preset reprojects with the centre's own motion (no depth fetches)
     float d = texelFetch(uDepth, q, 0).r;
     if (d > closest) closest = d, closestP = q; // reverse-Z: larger is nearer
+#endif
   }
   vec2 uv = texelUv(p, size);
   vec2 prevUv = uv - texelFetch(uMotion, closestP, 0).rg;

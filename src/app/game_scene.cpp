@@ -84,6 +84,7 @@ GameScene::GameScene(const SceneContext& ctx)
   ro.clouds.quality = quality_.clouds;
   ro.bloom = quality_.bloom;
   ro.taa = quality_.taa;
+  ro.metering.stride = quality_.exposureStride;
   ro.atmosphereQuality = quality_.atmosphere;
   ro.skyQuality = quality_.sky;
   ro.renderScale = renderScale;

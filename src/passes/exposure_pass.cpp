@@ -6,6 +6,8 @@
 
 #include "gl/readback.h"
 
+#include <algorithm>
+
 namespace terranaut::passes {
 
 AutoExposurePass::AutoExposurePass(const gl::ShaderLoader& loader)
@@ -43,16 +45,20 @@ ExposureData AutoExposurePass::add(rg::RenderGraph& graph, rg::TextureHandle hdr
         // Cleared by a buffer update, then accumulated by atomics in the same pass.
         d.hist = b.write(b.write(hist, rg::Usage::TransferWrite), rg::Usage::SsboWrite);
       },
-      [this](const HistData& d, rg::PassResources& res) {
+      [this, stride = std::max(settings.metering.stride, 1)](const HistData& d, rg::PassResources& res) {
         const GLuint buf = res.buffer(d.hist);
         glClearNamedBufferData(buf, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
         histogramProg_.use();
         gl::ScopedBindings bind;
         bind.texture(slots::kHdr, res.texture(d.hdr));
         bind.storageBuffer(slots::kExposureHistogram, buf);
+        histogramParams_.update({stride, {}});
+        bind.uniformBuffer(slots::kPassBlock, histogramParams_.id());
         const auto& desc = res.desc(d.hdr);
-        const auto perThread = [](int n) {
-          return (n + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread;
+        // The metered grid (every stride-th pixel), kHistogramTexelsPerThread^2 of it per thread.
+        const auto perThread = [stride](int n) {
+          const int metered = (n + stride - 1) / stride;
+          return (metered + kHistogramTexelsPerThread - 1) / kHistogramTexelsPerThread;
         };
         histogramProg_.dispatchCovering(perThread(desc.width), perThread(desc.height));
       });

@@ -34,6 +34,7 @@ public:
 private:
   gl::Program histogramProg_, adaptProg_;
   gl::UniformBlock<AdaptParams> adaptParams_{"exposure.adaptParams"};
+  gl::UniformBlock<ExposureHistogramParams> histogramParams_{"exposure.histogramParams"};
   gl::Buffer state_, histogram_;
 };
 

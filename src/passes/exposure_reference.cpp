@@ -24,11 +24,14 @@ float binLog2Luminance(int b) {
          std::log2(1.0f + (static_cast<float>(b % 16) + 0.5f) / 16.0f);
 }
 
-std::vector<std::uint32_t> luminanceHistogram(std::span<const float> rgba, int width, int height) {
+std::vector<std::uint32_t> luminanceHistogram(std::span<const float> rgba, int width, int height,
+                                              int stride) {
   std::vector<std::uint32_t> bins(kHistogramBins, 0);
-  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  for (std::size_t i = 0; i < n; ++i)
-    ++bins[static_cast<std::size_t>(luminanceBin(rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2]))];
+  for (int y = 0; y < height; y += stride)
+    for (int x = 0; x < width; x += stride) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
+      ++bins[static_cast<std::size_t>(luminanceBin(rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2]))];
+    }
   return bins;
 }
 

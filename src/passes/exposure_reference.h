@@ -29,12 +29,18 @@ struct MeteringParams {
   float minExposure = 0.8f;     // spec §8 clamp
   float maxExposure = 2.6f;
   float tau = 1.1f; // adaptation time constant, seconds
+  // The histogram bins every stride-th pixel on each axis (from pixel 0): 2 at the low preset, a
+  // quarter of the pixels; the percentile band's mean moves by a few hundredths of a stop
+  // (AutoExposureGpu.StridedMeteringStaysWithinTolerance).
+  int stride = 1;
 };
 
 int luminanceBin(float r, float g, float b);
 float binLog2Luminance(int bin);
-// rgba: w*h RGBA float pixels (alpha ignored).
-std::vector<std::uint32_t> luminanceHistogram(std::span<const float> rgba, int width, int height);
+// rgba: w*h RGBA float pixels (alpha ignored); bins the pixels (x, y) with x and y multiples of
+// stride (MeteringParams::stride).
+std::vector<std::uint32_t> luminanceHistogram(std::span<const float> rgba, int width, int height,
+                                              int stride = 1);
 // Mean log2 luminance of the [low, high] percentile band; false when the histogram is empty.
 bool meteredLog2Luminance(std::span<const std::uint32_t> bins, const MeteringParams& p, float& out);
 float targetExposure(std::span<const std::uint32_t> bins, const MeteringParams& p, float current);

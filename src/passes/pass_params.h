@@ -47,6 +47,13 @@ struct AdaptParams {
 static_assert(sizeof(AdaptParams) == 32 && offsetof(AdaptParams, alpha) == 20 &&
               offsetof(AdaptParams, autoExposure) == 24 && offsetof(AdaptParams, fixedExposure) == 28);
 
+// ExposureHistogramParams, glsl/exposure/histogram.comp.glsl.
+struct ExposureHistogramParams {
+  std::int32_t stride = 1; // MeteringParams::stride
+  std::int32_t pad[3]{};
+};
+static_assert(sizeof(ExposureHistogramParams) == 16 && offsetof(ExposureHistogramParams, stride) == 0);
+
 // BloomDownParams / BloomUpParams / BloomMixParams, glsl/post/bloom_{down,up,mix}.comp.glsl. The
 // down and up chains upload one per level (the level's LODs).
 struct BloomDownParams {

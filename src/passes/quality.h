@@ -35,6 +35,7 @@ struct QualitySettings {
   AtmosphereQuality atmosphere;
   DynamicSkyQuality sky;
   TaaSettings taa;
+  int exposureStride = 1; // MeteringParams::stride: the histogram bins every Nth pixel per axis
   // Internal resolution / output (RendererOptions::renderScale): every pass runs on fewer pixels and
   // the composite upsamples; the HUD stays at the output size.
   float renderScale = 1.0f;

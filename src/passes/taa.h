@@ -16,9 +16,10 @@ struct TaaSettings {
   float blend = 0.1f; // weight of the current frame
   float gamma = 1.0f; // variance clip box half-size, in standard deviations
   bool clip = true;   // off only to demonstrate ghosting in tests
-  // The low preset: the clip box and the depth dilation read the 4 direct neighbours and the centre
-  // (a cross) instead of the 3x3 block, and the history is one bilinear tap instead of the 5-tap
-  // Catmull-Rom: 11 fetches per pixel instead of 25 (glsl/post/taa.comp.glsl).
+  // The low preset: the clip box reads the 4 direct neighbours and the centre (a cross) instead of
+  // the 3x3 block, the motion is the centre's own (no 3x3 depth dilation to the nearest sample), and
+  // the history is one bilinear tap instead of the 5-tap Catmull-Rom: 7 fetches per pixel instead of
+  // 25 (glsl/post/taa.comp.glsl).
   bool crossNeighbourhood = false;
 };
 

@@ -1,5 +1,6 @@
-// Auto-exposure: the GPU histogram equals the CPU reference bin for bin, the GPU metering matches
-// the CPU one, and the renderer's exposure converges within the frame count tau predicts.
+// Auto-exposure: the GPU histogram equals the CPU reference bin for bin (every pixel, or every Nth per
+// axis), the GPU metering matches the CPU one, strided metering stays within a tolerance of the full
+// one on a lit scene, and the renderer's exposure converges within the frame count tau predicts.
 #include "lighting_scene.h"
 
 #include "common/test_paths.h"
@@ -55,7 +56,7 @@ TEST(ExposureReference, ConvergenceFrameCountMatchesIteration) {
 // the CPU histogram exactly. The size is not a multiple of the group's tile: edge groups are partial.
 enum class HistogramImage { RandomTexels, FlatBlocks };
 
-void expectGpuHistogramEqualsCpu(HistogramImage kind) {
+void expectGpuHistogramEqualsCpu(HistogramImage kind, int stride = 1) {
   constexpr int kW = 203, kH = 117;
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> logLum(-12.0f, 8.0f), tint(0.2f, 1.0f);
@@ -85,6 +86,7 @@ void expectGpuHistogramEqualsCpu(HistogramImage kind) {
   render_graph::GraphRuntime runtime(backend, {render_graph::TimingMode::Off});
   ExposureSettings settings;
   settings.dt = 1.0f / 60.0f;
+  settings.metering.stride = stride;
   {
     render_graph::RenderGraph graph(runtime);
     const auto h = graph.importTexture("hdr", hdr.desc(), hdr.id());
@@ -92,14 +94,14 @@ void expectGpuHistogramEqualsCpu(HistogramImage kind) {
     graph.execute();
   }
   const std::vector<std::uint32_t> gpu = pass.readHistogram();
-  const std::vector<std::uint32_t> cpu = luminanceHistogram(values, kW, kH);
+  const std::vector<std::uint32_t> cpu = luminanceHistogram(values, kW, kH, stride);
   ASSERT_EQ(gpu.size(), cpu.size());
   std::uint64_t total = 0;
   for (int b = 0; b < kHistogramBins; ++b) {
     EXPECT_EQ(gpu[b], cpu[b]) << "bin " << b;
     total += gpu[b];
   }
-  EXPECT_EQ(total, static_cast<std::uint64_t>(kW) * kH);
+  EXPECT_EQ(total, static_cast<std::uint64_t>((kW + stride - 1) / stride) * ((kH + stride - 1) / stride));
 
   const ExposureState st = pass.readState();
   const float target = targetExposure(cpu, settings.metering, 1.5f);
@@ -117,6 +119,52 @@ TEST(AutoExposureGpu, HistogramEqualsCpuReferenceBinForBin) {
 TEST(AutoExposureGpu, HistogramWithLongRunsEqualsCpuReference) {
   REQUIRE_GL();
   expectGpuHistogramEqualsCpu(HistogramImage::FlatBlocks);
+}
+
+// The low preset's strided metering (every 2nd pixel per axis; odd sizes end on a metered pixel).
+TEST(AutoExposureGpu, StridedHistogramEqualsCpuReference) {
+  REQUIRE_GL();
+  expectGpuHistogramEqualsCpu(HistogramImage::RandomTexels, 2);
+  expectGpuHistogramEqualsCpu(HistogramImage::FlatBlocks, 3);
+}
+
+// Metering a quarter of the pixels (MeteringParams::stride 2, the low preset) moves the metered
+// luminance of a lit scene with sky by a few hundredths of a stop at most; the full histogram's
+// metering is the reference. The scene's HDR is read back and metered on the CPU, both ways.
+TEST(AutoExposureGpu, StridedMeteringStaysWithinTolerance) {
+  REQUIRE_GL();
+  for (const glm::ivec2 size : {glm::ivec2(448, 252), glm::ivec2(179, 101)}) {
+    passes::RendererOptions o = LightingScene::makeOptions();
+    o.features.sky = true;
+    o.atmosphereQuality.aerialLut = true; // as the low preset: hazed in the lighting, so the lit HDR
+                                          // is the frame's last version of it (no in-place pass after)
+    LightingScene s(size, o);
+    std::vector<float> lit(static_cast<std::size_t>(size.x) * size.y * 4);
+    s.renderer.setReadback([&lit](render_graph::RenderGraph& g, const passes::FrameResources& f) {
+      struct Data {
+        render_graph::TextureHandle t;
+      };
+      g.addPass<Data>(
+          "ExposureTest.readback",
+          [&](render_graph::PassBuilder& b, Data& d) {
+            d.t = b.read(f.hdrLit, render_graph::Usage::HostRead);
+            b.sideEffect();
+          },
+          [dst = lit.data(), bytes = lit.size() * sizeof(float)](const Data& d,
+                                                                 render_graph::PassResources& res) {
+            glGetTextureImage(res.texture(d.t), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), dst);
+          });
+    });
+    s.render();
+    const MeteringParams m;
+    float full = 0.0f, strided = 0.0f;
+    ASSERT_TRUE(meteredLog2Luminance(luminanceHistogram(lit, size.x, size.y, 1), m, full));
+    ASSERT_TRUE(meteredLog2Luminance(luminanceHistogram(lit, size.x, size.y, 2), m, strided));
+    EXPECT_NEAR(strided, full, 0.025f) << size.x << "x" << size.y; // stops
+    // The GPU meters what the reference meters: the renderer's stride-1 state is the full histogram's.
+    EXPECT_NEAR(s.renderer.readExposure().meteredLog2Lum, full, 1e-4f);
+  }
+  EXPECT_NO_GL_ERRORS();
 }
 
 // The per-thread texel count is written in GLSL (exposure_layout.glsl) and mirrored in C++ for the

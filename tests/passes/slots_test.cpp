@@ -195,6 +195,13 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
                                           {"uAlpha", o(offsetof(AdaptParams, alpha))},
                                           {"uAuto", o(offsetof(AdaptParams, autoExposure))},
                                           {"uFixedExposure", o(offsetof(AdaptParams, fixedExposure))}}));
+  using passes::ExposureHistogramParams;
+  const BlockLayout hist =
+      blockLayout("exposure/histogram.comp.glsl", "ExposureHistogramParams", {"uStride"});
+  EXPECT_EQ(hist.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(hist.size, o(sizeof(ExposureHistogramParams)));
+  EXPECT_EQ(hist.offsets,
+            (std::map<std::string, GLint>{{"uStride", o(offsetof(ExposureHistogramParams, stride))}}));
   using passes::BloomDownParams, passes::BloomUpParams, passes::BloomMixParams;
   const BlockLayout down = blockLayout("post/bloom_down.comp.glsl", "BloomDownParams", {"uSrcLod", "uKaris"});
   EXPECT_EQ(down.binding, GLint(slots::kPassBlock));
