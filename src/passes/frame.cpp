@@ -2,13 +2,14 @@
 // handles it reads and returns the ones it wrote, so the order below is the data flow
 // (docs/architecture.md): geometry updates -> shadows + G-buffer -> AO, IBL, cloud shadows -> sky + lighting
 // -> exposure
-// -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present. With mergedShading (the
-// low preset) the cloud march runs first and one Shading pass does sky, lighting, gizmo and composite.
+// -> gizmo, aerial perspective, clouds -> TAA -> bloom -> composite -> present. With mergedShading (no
+// preset) the cloud march runs first and one Shading pass does sky, lighting, gizmo and composite.
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
 #include "passes/renderer.h"
 
 #include <optional>
+#include <utility>
 
 namespace terranaut::passes {
 
@@ -29,7 +30,7 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
   rg::TextureHandle hdr;
-  if (shading_) { // low: one pass shades every pixel (shading_pass.h); the clouds are marched first
+  if (shading_) { // mergedShading: one pass shades every pixel (shading_pass.h); the clouds are marched first
     const AtmosphereLutData skyLuts = atmosphere_->addFrameLuts(g);
     const AerialLutData aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
                                                  options_.planetRadius + options_.atmosphereHeight);
@@ -50,8 +51,11 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
 
   if (taa_)
     hdr = taa_->add(g, hdr, f.gbuffer, in); // resolves the jitter; passes through when !in.taa
-  if (bloom_)
-    hdr = bloom_->add(g, hdr);
+  if (bloom_) { // the composite mixes the chain in; the debug views show the mixed HDR
+    f.bloom = bloom_->add(g, hdr);
+    if (in.view != DebugView::Final)
+      hdr = bloom_->mix(g, hdr, std::exchange(f.bloom, {}));
+  }
   f.hdr = hdr;
 
   f.output = composite_.add(g, in.view, f, g.importTexture("output", output_.desc(), output_.id()),
@@ -60,8 +64,8 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   return f;
 }
 
-// The medium and high presets: Sky, DeferredLighting, Exposure, BrushGizmo, AerialPerspective and the
-// clouds as passes of their own; sets f.hdrLit, f.exposure and f.hdrScene and returns f.hdrScene.
+// Without mergedShading (every preset): Sky, DeferredLighting, Exposure, BrushGizmo, AerialPerspective and
+// the clouds as passes of their own; sets f.hdrLit, f.exposure and f.hdrScene and returns f.hdrScene.
 rg::TextureHandle Renderer::addSeparateShading(rg::RenderGraph& g, const FrameInputs& in, FrameResources& f) {
   // The sky writes the pixels without geometry, the lighting the others: no clear needed.
   rg::TextureHandle hdr =
