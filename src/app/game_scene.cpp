@@ -285,6 +285,8 @@ void GameScene::dumpState(nlohmann::json& j) const {
     j["cloud_shadow_builds"] = c->shadowMapBuilds();
   j["terrain_triangles"] = planet_->triangleCount();
   j["terrain_mesh_bytes"] = planet_->meshBytes();
+  j["terrain_chunks"] = {{"non_empty", planet_->nonEmptyChunks()},
+                         {"drawn_per_view", planet_->chunksDrawnPerView()}};
   if (!planet_->poolError().empty())
     j["terrain_pool_error"] = planet_->poolError();
   const glm::vec3 o = sim_.density().origin();

@@ -14,8 +14,11 @@ namespace terranaut::passes {
 FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   FrameResources f;
   f.geometry = importGeometry(g);
-  for (GeometryBufferHandles::Entry& e : f.geometry.entries)
+  for (GeometryBufferHandles::Entry& e : f.geometry.entries) {
     e.drawer->addGpuUpdate(g, e); // march, skinning
+    if (options_.cullGeometry)
+      e.drawer->addCullPass(g, e, drawViews_); // per-view draw lists (the planet's chunks)
+  }
 
   f.shadow = shadow_.add(g, cascades_, f.geometry, options_.cascades.count);
   f.gbuffer = gbuffer_.add(g, renderSize_, f.geometry, viewUbo_.id());

@@ -28,6 +28,7 @@ class RenderGraph;
 namespace terranaut::passes {
 
 struct DrawerBufferHandles; // render_data.h
+struct DrawViews;           // draw_views.h
 
 // GL buffers a drawer pulls from; imported into each frame's graph so passes can declare them (0 = none).
 struct GeometryBuffers {
@@ -136,6 +137,11 @@ public:
   // GPU work that updates those buffers before the frame's draws (the planet's march, the astronaut's
   // skinning): adds passes that write `handles` and stores the written versions back.
   virtual void addGpuUpdate(render_graph::RenderGraph& /*graph*/, DrawerBufferHandles& /*handles*/) {}
+  // Per-view culling after the update (the planet's chunks): adds passes that write per-view draw
+  // commands into `handles.culled`, which the G-buffer and shadow passes then declare; the drawer
+  // draws from them in this frame's drawGBuffer/drawShadow. Drawing must look the same either way.
+  virtual void addCullPass(render_graph::RenderGraph& /*graph*/, DrawerBufferHandles& /*handles*/,
+                           const DrawViews& /*views*/) {}
 };
 
 } // namespace terranaut::passes

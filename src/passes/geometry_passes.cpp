@@ -10,13 +10,16 @@
 namespace terranaut::passes {
 
 namespace {
-// Declares each drawer's vertex-pull and indirect buffers, so compute that writes them runs first.
+// Declares each drawer's vertex-pull and indirect buffers (and per-view culled commands), so compute
+// that writes them runs first.
 void declareDrawerBuffers(rg::PassBuilder& b, const GeometryBufferHandles& geometry) {
   for (const GeometryBufferHandles::Entry& e : geometry.entries) {
     if (e.vertices.valid())
       b.read(e.vertices, rg::Usage::VertexPull);
     if (e.indirect.valid())
       b.read(e.indirect, rg::Usage::IndirectArgs);
+    if (e.culled.valid())
+      b.read(e.culled, rg::Usage::IndirectArgs);
   }
 }
 std::vector<GeometryDrawer*> drawersOf(const GeometryBufferHandles& geometry) {

@@ -68,6 +68,7 @@ struct DrawerBufferHandles {
   GeometryDrawer* drawer = nullptr;
   rg::BufferHandle vertices; // invalid when the drawer declared none
   rg::BufferHandle indirect;
+  rg::BufferHandle culled; // per-view draw commands (GeometryDrawer::addCullPass), invalid without
 };
 struct GeometryBufferHandles {
   using Entry = DrawerBufferHandles;

@@ -105,7 +105,7 @@ void Renderer::removeGeometry(GeometryDrawer* drawer) {
 GeometryBufferHandles Renderer::importGeometry(rg::RenderGraph& graph) const {
   GeometryBufferHandles geo;
   for (GeometryDrawer* d : drawers_) {
-    DrawerBufferHandles h{d, {}, {}};
+    DrawerBufferHandles h{d, {}, {}, {}};
     const GeometryBuffers b = d->buffers();
     const std::string n = d->name();
     if (b.vertices)
@@ -156,6 +156,7 @@ void Renderer::updateUniforms(const FrameInputs& in) {
   const ShadowUniforms su = packShadowUniforms(cascades_, in.towardSun, options_.shadowResolution,
                                                options_.shadows, options_.cascades.count);
   shadowUbo_.upload(&su, sizeof(su));
+  drawViews_ = makeDrawViews(view_.viewProj, cam.position, in.towardSun, cascades_, options_.cascades.count);
 }
 
 void Renderer::render(const FrameInputs& in) {

@@ -12,6 +12,7 @@
 #include "passes/cascades.h"
 #include "passes/clouds.h"
 #include "passes/composite_pass.h"
+#include "passes/draw_views.h"
 #include "passes/dynamic_sky.h"
 #include "passes/exposure_pass.h"
 #include "passes/geometry_passes.h"
@@ -55,6 +56,9 @@ struct RendererOptions {
   // to size() (bilinear) and the HUD draws at size(). Below 1 on llvmpipe's low preset (quality.cpp).
   float renderScale = 1.0f;
   FrameFeatures features;
+  // Drawers cull their draws per view (GeometryDrawer::addCullPass: the planet's chunks). The image is
+  // the same either way (tests/planet/chunk_cull_test.cpp); off only to compare.
+  bool cullGeometry = true;
   // Per-feature settings, used when the feature is on.
   float planetRadius = 20.0f; // the sky's planet (Atmosphere::setPlanet)
   float atmosphereHeight = 12.0f;
@@ -108,6 +112,7 @@ public:
   void resetExposure(float exposure) { exposure_.reset(exposure); }
   const std::array<Cascade, kCascadeCount>& cascades() const { return cascades_; }
   const ViewUniforms& viewUniforms() const { return view_; }
+  const DrawViews& drawViews() const { return drawViews_; } // what the last frame culled against
   RendererOptions& options() { return options_; }
   // Feature passes (nullptr when the feature is off), for their settings and state.
   Taa* taa() { return taa_.get(); }
@@ -147,6 +152,7 @@ private:
   std::unique_ptr<rg::RenderGraph> lastGraph_;
   ViewUniforms view_{};
   std::array<Cascade, kCascadeCount> cascades_{};
+  DrawViews drawViews_;
   glm::mat4 prevViewProj_{1.0f};
   bool hasPrev_ = false;
 };

@@ -5,6 +5,7 @@
 #include "planet/parallel_for.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -49,9 +50,10 @@ std::vector<int> ChunkGrid::touched(const DirtyBox& samples) const {
   return out;
 }
 
-std::size_t countTriangles(const DensityGrid& grid, const CellBox& box) {
+std::size_t countTriangles(const DensityGrid& grid, const CellBox& box, CellBox* occupied) {
   const std::size_t n = static_cast<std::size_t>(grid.n);
   std::size_t total = 0;
+  glm::ivec3 lo(std::numeric_limits<int>::max()), hi(std::numeric_limits<int>::min());
   for (int z = box.min.z; z < box.max.z; ++z) {
     for (int y = box.min.y; y < box.max.y; ++y) {
       // Four rows of samples feed a row of cells; walk them with x so each sample is loaded once per row.
@@ -69,20 +71,29 @@ std::size_t countTriangles(const DensityGrid& grid, const CellBox& box) {
         // Corners 1 (1,0,0) 2 (1,1,0) 5 (1,0,1) 6 (1,1,1) are the right column's 0, 3, 4, 7.
         const int cube =
             left | ((right & 1) << 1) | ((right & 8) >> 1) | ((right & 16) << 1) | ((right & 128) >> 1);
-        total += static_cast<std::size_t>(triangleCount(cube));
+        if (const int t = triangleCount(cube)) {
+          total += static_cast<std::size_t>(t);
+          lo = glm::min(lo, glm::ivec3(x, y, z));
+          hi = glm::max(hi, glm::ivec3(x + 1, y + 1, z + 1));
+        }
         left = right;
       }
     }
   }
+  if (occupied)
+    *occupied = total ? CellBox{lo, hi} : CellBox{};
   return total;
 }
 
 void countChunkTriangles(const DensityGrid& grid, const ChunkGrid& chunks, const std::vector<int>& list,
-                         std::vector<std::uint32_t>& out, int threads) {
+                         std::vector<std::uint32_t>& out, int threads, std::vector<CellBox>* occupied) {
   out.assign(list.size(), 0u);
+  if (occupied)
+    occupied->assign(list.size(), CellBox{});
   parallelFor(static_cast<int>(list.size()), threads, [&](int i) {
-    out[static_cast<std::size_t>(i)] =
-        static_cast<std::uint32_t>(countTriangles(grid, chunks.cells(list[static_cast<std::size_t>(i)])));
+    const std::size_t k = static_cast<std::size_t>(i);
+    out[k] = static_cast<std::uint32_t>(
+        countTriangles(grid, chunks.cells(list[k]), occupied ? &(*occupied)[k] : nullptr));
   });
 }
 

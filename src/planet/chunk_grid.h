@@ -46,12 +46,15 @@ private:
   int n_, chunkCells_, perAxis_;
 };
 
-// Triangles the marcher emits for the cells in `box` (the table count; no geometry).
-std::size_t countTriangles(const DensityGrid& grid, const CellBox& box);
+// Triangles the marcher emits for the cells in `box` (the table count; no geometry). With `occupied`,
+// also the smallest box of the cells that emit any (empty, {0, 0}, when none do): every vertex of the
+// chunk lies inside it (the per-view cull's bounds, planet/chunk_cull.h).
+std::size_t countTriangles(const DensityGrid& grid, const CellBox& box, CellBox* occupied = nullptr);
 
 // countTriangles for each listed chunk, spread over `threads` (0 = all hardware threads); out[i] is
-// chunk chunks[i]'s count, the same for any thread count.
+// chunk chunks[i]'s count, the same for any thread count, and occupied[i] (when given) its cells.
 void countChunkTriangles(const DensityGrid& grid, const ChunkGrid& chunks, const std::vector<int>& list,
-                         std::vector<std::uint32_t>& out, int threads = 0);
+                         std::vector<std::uint32_t>& out, int threads = 0,
+                         std::vector<CellBox>* occupied = nullptr);
 
 } // namespace terranaut::planet

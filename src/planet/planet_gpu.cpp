@@ -1,11 +1,12 @@
 // PlanetGpu: dirty-row density upload, per-chunk recount and range placement, the march/write-commands
-// graph passes and the multi-draw-indirect terrain draws.
+// graph passes, the per-view cull pass and the multi-draw-indirect terrain draws.
 #include "planet/planet_gpu.h"
 
 #include "gl/debug_output.h"
 #include "gl/readback.h"
 #include "passes/render_data.h"
 #include "passes/slots.h"
+#include "planet/chunk_cull.h"
 #include "planet/mc_tables.h"
 #include "planet/planet_density.h"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -65,25 +67,31 @@ PlanetGpu::PlanetGpu(const gl::ShaderLoader& loader, int n, PlanetGpuOptions opt
     : n_(checkedGrid(n)), options_(options), grid_(n, options.chunkCells), pool_(grid_.count()),
       march_(gl::Program::compute(loader, "planet/march.comp.glsl")),
       writeCommands_(gl::Program::compute(loader, "planet/write_commands.comp.glsl")),
+      cull_(gl::Program::compute(loader, "planet/cull.comp.glsl")),
       gbuffer_(gl::Program::graphics(loader, "planet/terrain_gbuffer.vert.glsl",
                                      "planet/terrain_gbuffer.frag.glsl")),
       shadow_(
           gl::Program::graphics(loader, "planet/terrain_shadow.vert.glsl", "gbuffer/depth_only.frag.glsl")),
+      occupied_(static_cast<std::size_t>(grid_.count())), nearestAir_(std::numeric_limits<float>::infinity()),
       emptyVao_("planet.emptyVao") {
+  static_assert(gpu::kCullViews == 1 + passes::kCascadeCount, "the G-buffer view and every cascade");
   // Job indices ride in gl_WorkGroupID.y, whose guaranteed range is 65535.
   if (grid_.count() > 65535)
     throw std::invalid_argument("PlanetGpu: more than 65535 chunks; use bigger chunks");
   const std::size_t side = static_cast<std::size_t>(n);
   const std::size_t chunks = static_cast<std::size_t>(grid_.count());
-  const std::vector<gpu::DrawArraysIndirectCommand> empty(chunks, {0, 1, 0, 0}); // draw nothing until marched
+  const std::vector<gpu::ChunkDraw> empty(chunks, {{0, 1, 0, 0}, {}, {}}); // draw nothing until marched
   density_ = makeBuffer(side * side * side * sizeof(float), nullptr, "planet.density");
   edgeTable_ = makeBuffer(sizeof(kEdgeTable), kEdgeTable.data(), "planet.edgeTable", 0);
   triTable_ = makeBuffer(sizeof(kTriangleTable), kTriangleTable.data(), "planet.triTable", 0);
   params_ = makeBuffer(sizeof(gpu::MarchParams), nullptr, "planet.marchParams");
   const std::vector<std::uint32_t> zeros(chunks, 0u);
   counters_ = makeBuffer(chunks * sizeof(std::uint32_t), zeros.data(), "planet.jobCounters");
-  commands_ = makeBuffer(chunks * sizeof(gpu::DrawArraysIndirectCommand), empty.data(), "planet.commands");
+  commands_ = makeBuffer(chunks * sizeof(gpu::ChunkDraw), empty.data(), "planet.commands");
   jobBuffer_ = makeBuffer(chunks * sizeof(gpu::ChunkJob), nullptr, "planet.jobs");
+  cullParamsBuffer_ = makeBuffer(sizeof(gpu::CullParams), nullptr, "planet.cullParams");
+  culled_ = makeBuffer(gpu::kCullViews * chunks * sizeof(gpu::DrawArraysIndirectCommand), nullptr,
+                       "planet.culledCommands");
 }
 
 void PlanetGpu::sync(PlanetDensity& density) {
@@ -95,6 +103,10 @@ void PlanetGpu::sync(PlanetDensity& density) {
     const bool everything = !uploadedOnce_;
     uploadDirty(density, everything);
     uploadedOnce_ = true;
+    // Only ever shrinks: samples outside the box did not change, so the minimum stays a lower bound.
+    nearestAir_ =
+        std::min(nearestAir_, nearestAirSample(density, everything ? DirtyBox{glm::ivec3(0), glm::ivec3(n_)}
+                                                                   : density.dirty()));
     schedule(density, everything);
     density.clearDirty();
   }
@@ -129,8 +141,11 @@ void PlanetGpu::schedule(const PlanetDensity& density, bool everything) {
   const DirtyBox box = everything ? DirtyBox{glm::ivec3(0), glm::ivec3(n_)} : density.dirty();
   const std::vector<int> touched = grid_.touched(box);
   std::vector<std::uint32_t> counts;
+  std::vector<CellBox> occupied;
   // Threads only pay for themselves on big recounts (the first sync, a huge brush); an edit is a few chunks.
-  countChunkTriangles(gridOf(density), grid_, touched, counts, touched.size() > 64 ? 0 : 1);
+  countChunkTriangles(gridOf(density), grid_, touched, counts, touched.size() > 64 ? 0 : 1, &occupied);
+  for (std::size_t i = 0; i < touched.size(); ++i)
+    occupied_[static_cast<std::size_t>(touched[i])] = occupied[i];
   for (const ChunkPool::Job& j : jobs_)
     pool_.markPending(j.chunk); // scheduled but not marched yet
   pool_.setCounts(touched, counts);
@@ -177,7 +192,64 @@ bool PlanetGpu::growPool(std::uint64_t vertices) {
 }
 
 void PlanetGpu::addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) {
+  culledThisFrame_ = false; // a new frame: draw the full list unless this frame culls
   addMarchPass(graph, &handles);
+}
+
+float PlanetGpu::occluderRadius() const {
+  // A chunk that did not fit keeps an older mesh, which the field's core ball says nothing about.
+  return poolError_.empty()
+             ? planet::occluderRadius(nearestAir_, 2.0f * kVolumeHalfExtent / static_cast<float>(n_ - 1))
+             : 0.0f;
+}
+
+void PlanetGpu::addCullPass(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles,
+                            const passes::DrawViews& views) {
+  namespace rg = render_graph;
+  const float cell = 2.0f * kVolumeHalfExtent / static_cast<float>(n_ - 1);
+  gpu::CullParams& p = cullParams_;
+  const int shadows = std::clamp(views.shadowCascades, 0, passes::kCascadeCount);
+  p.counts = glm::uvec4(static_cast<unsigned>(grid_.count()), static_cast<unsigned>(1 + shadows),
+                        static_cast<unsigned>(n_), 0u);
+  p.originCell = glm::vec4(glm::vec3(-kVolumeHalfExtent), cell);
+  p.occluder = glm::vec4(occluderRadius(), 0.0f, 0.0f, 0.0f);
+  // The G-buffer: the whole clip volume of the matrix it draws with, near plane included (no depth clamp).
+  p.views[0] = clipRectView(views.cameraViewProj, glm::vec4(-1.0f, -1.0f, 1.0f, 1.0f), true,
+                            views.cameraPosition, gpu::kCullEyePoint);
+  // A cascade: its map's side planes only (casters before or past its depth range are clamped, not
+  // clipped), and the core ball's shadow toward the sun.
+  for (int c = 0; c < passes::kCascadeCount; ++c)
+    p.views[1 + c] =
+        clipRectView(views.shadowViewProj[static_cast<std::size_t>(c)], glm::vec4(-1.0f, -1.0f, 1.0f, 1.0f),
+                     false, views.towardSun, gpu::kCullEyeDirection);
+
+  const rg::BufferHandle commands =
+      handles.indirect.valid() ? handles.indirect
+                               : graph.importBuffer("Planet.indirect", {commands_.size()}, commands_.id());
+  const rg::BufferHandle culled = graph.importBuffer("Planet.culled", {culled_.size()}, culled_.id());
+  struct CullData {
+    rg::BufferHandle commands, culled;
+  };
+  const CullData& d = graph.addPass<CullData>(
+      "PlanetCull",
+      [&](rg::PassBuilder& b, CullData& data) {
+        data.commands = b.read(commands, rg::Usage::SsboRead);
+        data.culled = b.write(culled, rg::Usage::SsboWrite);
+      },
+      [this, params = p](const CullData&, rg::PassResources&) { recordCull(params); });
+  handles.indirect = d.commands;
+  handles.culled = d.culled;
+  culledThisFrame_ = true;
+}
+
+void PlanetGpu::recordCull(const gpu::CullParams& params) {
+  glNamedBufferSubData(cullParamsBuffer_.id(), 0, sizeof(params), &params);
+  cull_.use();
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDensityBinding, density_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCommandBinding, commands_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCullParamsBinding, cullParamsBuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kCulledBinding, culled_.id());
+  glDispatchCompute((params.counts.x + gpu::kCullGroupSize - 1) / gpu::kCullGroupSize, params.counts.y, 1);
 }
 
 void PlanetGpu::addMarchPass(render_graph::RenderGraph& graph, passes::DrawerBufferHandles* entry) {
@@ -229,9 +301,10 @@ void PlanetGpu::recordMarch() {
   gpuJobs.reserve(jobs_.size());
   for (const ChunkPool::Job& j : jobs_) {
     const CellBox c = grid_.cells(j.chunk);
-    gpuJobs.push_back(
-        {glm::ivec4(c.min, j.chunk), glm::ivec4(c.max, 0),
-         glm::uvec4(static_cast<unsigned>(j.first), static_cast<unsigned>(j.capacity), 0u, 0u)});
+    const CellBox& o = occupied_[static_cast<std::size_t>(j.chunk)];
+    gpuJobs.push_back({glm::ivec4(c.min, j.chunk), glm::ivec4(c.max, 0),
+                       glm::uvec4(static_cast<unsigned>(j.first), static_cast<unsigned>(j.capacity), 0u, 0u),
+                       glm::ivec4(o.min, 0), glm::ivec4(o.max, 0)});
   }
   glNamedBufferSubData(jobBuffer_.id(), 0, static_cast<GLsizeiptr>(gpuJobs.size() * sizeof(gpu::ChunkJob)),
                        gpuJobs.data());
@@ -276,10 +349,10 @@ passes::GeometryBuffers PlanetGpu::buffers() const {
 }
 
 std::size_t PlanetGpu::meshBytes() const {
-  return vertices_.size() + commands_.size() + counters_.size() + jobBuffer_.size();
+  return vertices_.size() + commands_.size() + counters_.size() + jobBuffer_.size() + culled_.size();
 }
 
-void PlanetGpu::drawIndirect() const {
+void PlanetGpu::drawIndirect(GLuint commands, std::size_t offset, GLsizei stride) const {
   if (!vertices_)
     return; // nothing marched yet
   GLint vao = 0;
@@ -287,9 +360,9 @@ void PlanetGpu::drawIndirect() const {
   if (vao == 0)
     glBindVertexArray(emptyVao_.id()); // core profile draws need some VAO; no attributes
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVertexPullBinding, vertices_.id());
-  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_.id());
+  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands);
   // One command per chunk; gl_VertexID starts at the command's first, so vertex pulling needs no offset.
-  glMultiDrawArraysIndirect(GL_TRIANGLES, nullptr, grid_.count(), sizeof(gpu::DrawArraysIndirectCommand));
+  glMultiDrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<const void*>(offset), grid_.count(), stride);
   glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
   if (vao == 0)
     glBindVertexArray(0);
@@ -298,18 +371,57 @@ void PlanetGpu::drawIndirect() const {
 void PlanetGpu::drawGBuffer(GLuint viewUbo) {
   gbuffer_.use();
   glBindBufferBase(GL_UNIFORM_BUFFER, passes::slots::kViewBlock, viewUbo);
-  drawIndirect();
+  if (culledThisFrame_)
+    drawIndirect(culled_.id(), 0, sizeof(gpu::DrawArraysIndirectCommand));
+  else
+    drawIndirect(commands_.id(), 0, sizeof(gpu::ChunkDraw));
 }
 
-void PlanetGpu::drawShadow(const glm::mat4& lightViewProj, int /*cascade: the pass binds the layer*/) {
+void PlanetGpu::drawShadow(const glm::mat4& lightViewProj, int cascade) {
   shadow_.use();
   glUniformMatrix4fv(shadow_.uniform("uLightViewProj"), 1, GL_FALSE, glm::value_ptr(lightViewProj));
-  drawIndirect();
+  const std::size_t view = 1 + static_cast<std::size_t>(std::clamp(cascade, 0, passes::kCascadeCount - 1));
+  if (culledThisFrame_ && view < cullParams_.counts.y)
+    drawIndirect(culled_.id(),
+                 view * static_cast<std::size_t>(grid_.count()) * sizeof(gpu::DrawArraysIndirectCommand),
+                 sizeof(gpu::DrawArraysIndirectCommand));
+  else
+    drawIndirect(commands_.id(), 0, sizeof(gpu::ChunkDraw));
+}
+
+std::vector<gpu::ChunkDraw> PlanetGpu::readDraws() const {
+  gl::hostAccessBarrier(); // synchronous read-back outside any frame (src/gl/readback.h)
+  return commands_.readAll<gpu::ChunkDraw>();
 }
 
 std::vector<gpu::DrawArraysIndirectCommand> PlanetGpu::readCommands() const {
+  std::vector<gpu::DrawArraysIndirectCommand> out;
+  for (const gpu::ChunkDraw& d : readDraws())
+    out.push_back(d.command);
+  return out;
+}
+
+std::vector<int> PlanetGpu::chunksDrawnPerView() const {
+  const std::vector<gpu::DrawArraysIndirectCommand> all = readCulled();
+  const std::size_t chunks = static_cast<std::size_t>(grid_.count());
+  std::vector<int> drawn;
+  for (std::size_t v = 0; v < cullParams_.counts.y; ++v)
+    drawn.push_back(static_cast<int>(std::count_if(
+        all.begin() + static_cast<std::ptrdiff_t>(v * chunks),
+        all.begin() + static_cast<std::ptrdiff_t>((v + 1) * chunks),
+        [](const gpu::DrawArraysIndirectCommand& c) { return c.count > 0 && c.instanceCount > 0; })));
+  return drawn;
+}
+
+int PlanetGpu::nonEmptyChunks() const {
+  const std::vector<gpu::DrawArraysIndirectCommand> cmds = readCommands();
+  return static_cast<int>(std::count_if(cmds.begin(), cmds.end(),
+                                        [](const gpu::DrawArraysIndirectCommand& c) { return c.count > 0; }));
+}
+
+std::vector<gpu::DrawArraysIndirectCommand> PlanetGpu::readCulled() const {
   gl::hostAccessBarrier(); // synchronous read-back outside any frame (src/gl/readback.h)
-  return commands_.readAll<gpu::DrawArraysIndirectCommand>();
+  return culled_.readAll<gpu::DrawArraysIndirectCommand>();
 }
 
 std::vector<MeshVertex> PlanetGpu::readMesh() const {

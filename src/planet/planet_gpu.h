@@ -2,12 +2,15 @@
 // split into chunks (chunk_grid.h); an edit re-marches only the chunks its dirty box touches, each into its
 // own range of one pooled vertex buffer (chunk_pool.h), and the terrain is drawn with one
 // glMultiDrawArraysIndirect whose per-chunk commands the GPU writes. The CPU field stays the truth: the host
-// sizes each range from its own exact table count, so nothing is ever read back to draw.
+// sizes each range from its own exact table count, so nothing is ever read back to draw. Each frame a
+// cull pass copies the commands into one list per view (the G-buffer camera, each shadow cascade) with
+// the chunks that cannot reach that view switched off (planet/chunk_cull.h says why that is safe).
 #pragma once
 
 #include "gl/buffer.h"
 #include "gl/objects.h"
 #include "gl/program.h"
+#include "passes/draw_views.h"
 #include "passes/frame_inputs.h"
 #include "passes/renderer.h"
 #include "planet/chunk_grid.h"
@@ -72,6 +75,14 @@ public:
   passes::GeometryBuffers buffers() const override;
   // The march passes as the drawer's GPU update in the renderer's frame (addMarchPass on `handles`).
   void addGpuUpdate(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles) override;
+  // "PlanetCull": reads the commands (handles.indirect, or its own import), writes one command list per
+  // view into handles.culled; this frame's drawGBuffer/drawShadow then draw from those lists.
+  void addCullPass(render_graph::RenderGraph& graph, passes::DrawerBufferHandles& handles,
+                   const passes::DrawViews& views) override;
+  // The cull set-up addCullPass built last (tests hand it to cullReference).
+  const gpu::CullParams& lastCullParams() const { return cullParams_; }
+  // Radius of the ball the cull treats as solid (0 = none): planet/chunk_cull.h occluderRadius.
+  float occluderRadius() const;
 
   // passes::GeometryDrawer
   const char* name() const override { return "Planet"; }
@@ -87,6 +98,13 @@ public:
   // Synchronous read-backs (stall the pipeline): --export-mesh, tests, benchmarks.
   std::vector<MeshVertex> readMesh() const; // every chunk's drawn vertices, in chunk order
   std::vector<gpu::DrawArraysIndirectCommand> readCommands() const;
+  std::vector<gpu::ChunkDraw> readDraws() const; // commands with the cells the cull tests
+  // The last cull's lists, view-major (gpu::kCullViews x chunks; views past the last cull's are stale).
+  std::vector<gpu::DrawArraysIndirectCommand> readCulled() const;
+  // Chunks each view of the last cull draws (G-buffer first, then the cascades), and the non-empty
+  // chunks there are: --dump-state's terrain_chunks_drawn. Reads back (stalls).
+  std::vector<int> chunksDrawnPerView() const;
+  int nonEmptyChunks() const;
   std::vector<MeshVertex> readPool() const; // the whole pooled buffer, raw
   std::vector<float> readDensityMirror() const;
 
@@ -107,15 +125,21 @@ private:
   bool growPool(std::uint64_t vertices);
   void recordMarch();         // jobs upload + cs_march
   void recordWriteCommands(); // cs_write_commands
-  void drawIndirect() const;
+  void drawIndirect(GLuint commands, std::size_t offset, GLsizei stride) const;
+  void recordCull(const gpu::CullParams& params);
   std::unique_ptr<render_graph::ImmediateGraph> immediate_; // dispatchMarchNow's graph, made on first use
 
   int n_;
   PlanetGpuOptions options_;
   ChunkGrid grid_;
   ChunkPool pool_;
-  gl::Program march_, writeCommands_, gbuffer_, shadow_;
+  gl::Program march_, writeCommands_, cull_, gbuffer_, shadow_;
   gl::Buffer density_, edgeTable_, triTable_, params_, vertices_, counters_, commands_, jobBuffer_;
+  gl::Buffer cullParamsBuffer_, culled_;
+  std::vector<CellBox> occupied_; // per chunk: the cells the host's last count found triangles in
+  float nearestAir_;              // nearestAirSample over every uploaded box (only ever shrinks)
+  gpu::CullParams cullParams_{};
+  bool culledThisFrame_ = false; // addCullPass ran since the last addGpuUpdate
   gl::VertexArray emptyVao_;
   std::vector<ChunkPool::Job> jobs_; // scheduled, taken by recordMarch
   std::size_t marchJobs_ = 0;        // jobs_ [0, marchJobs_) are non-empty

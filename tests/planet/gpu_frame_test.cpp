@@ -109,8 +109,10 @@ TEST(PlanetGpuFrame, GraphOrdersDrawsAfterTheMarchWithBarriers) {
   // What Renderer::buildFrame does: import the drawer's buffers and pass its handles to the update,
   // which stores the written versions back.
   const passes::GeometryBuffers b = gpu.buffers();
-  passes::DrawerBufferHandles entry{&gpu, graph.importBuffer("Planet.vertices", {b.vertexBytes}, b.vertices),
-                                    graph.importBuffer("Planet.indirect", {b.indirectBytes}, b.indirect)};
+  passes::DrawerBufferHandles entry{&gpu,
+                                    graph.importBuffer("Planet.vertices", {b.vertexBytes}, b.vertices),
+                                    graph.importBuffer("Planet.indirect", {b.indirectBytes}, b.indirect),
+                                    {}};
   gpu.addGpuUpdate(graph, entry);
   struct Empty {};
   graph.addPass<Empty>(
@@ -277,10 +279,11 @@ TEST(PlanetGpuFrame, RendererMarchesAsTheDrawersGpuUpdateAndDraws) {
   gpu.sync(d);
   renderer.render(in);
   const std::vector<std::string> order = renderer.lastExecutionOrder();
-  ASSERT_GE(order.size(), 3u);
+  ASSERT_GE(order.size(), 4u);
   EXPECT_EQ(order[0], "PlanetMC.march");
   EXPECT_EQ(order[1], "PlanetMC.writeCommands");
-  EXPECT_EQ(order[2], "Shadow.cascade0");
+  EXPECT_EQ(order[2], "PlanetCull");
+  EXPECT_EQ(order[3], "Shadow.cascade0");
   const std::vector<std::uint8_t> img = gl::readTextureRgba8TopFirst(renderer.outputTexture(), 96, 64);
   const int centre = (32 * 96 + 48) * 4;
   EXPECT_GT(img[centre] + img[centre + 1] + img[centre + 2], 0) << "terrain albedo at the centre";
