@@ -118,6 +118,9 @@ TEST(Slots, ShadersSampleAtTheNamedUnits) {
   EXPECT_EQ(samplerUnit(taa, "uHistory"), GLint(slots::kTaaHistory));
   EXPECT_EQ(samplerUnit(taa, "uMotion"), GLint(slots::kMotion));
   EXPECT_EQ(samplerUnit(taa, "uDepth"), GLint(slots::kDepth));
+  const gl::Program composite = gl::Program::compute(shaderLoader(), "composite/composite.comp.glsl");
+  EXPECT_EQ(samplerUnit(composite, "uHdr"), GLint(slots::kHdr));
+  EXPECT_EQ(samplerUnit(composite, "uBloom"), GLint(slots::kBloomChain));
   EXPECT_NO_GL_ERRORS();
 }
 
@@ -192,6 +195,13 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
                                           {"uAlpha", o(offsetof(AdaptParams, alpha))},
                                           {"uAuto", o(offsetof(AdaptParams, autoExposure))},
                                           {"uFixedExposure", o(offsetof(AdaptParams, fixedExposure))}}));
+  using passes::ExposureHistogramParams;
+  const BlockLayout hist =
+      blockLayout("exposure/histogram.comp.glsl", "ExposureHistogramParams", {"uStride"});
+  EXPECT_EQ(hist.binding, GLint(slots::kPassBlock));
+  EXPECT_EQ(hist.size, o(sizeof(ExposureHistogramParams)));
+  EXPECT_EQ(hist.offsets,
+            (std::map<std::string, GLint>{{"uStride", o(offsetof(ExposureHistogramParams, stride))}}));
   using passes::BloomDownParams, passes::BloomUpParams, passes::BloomMixParams;
   const BlockLayout down = blockLayout("post/bloom_down.comp.glsl", "BloomDownParams", {"uSrcLod", "uKaris"});
   EXPECT_EQ(down.binding, GLint(slots::kPassBlock));
@@ -205,13 +215,16 @@ TEST(Slots, ParameterBlocksMatchTheirStd140Mirrors) {
   EXPECT_EQ(up.offsets, (std::map<std::string, GLint>{{"uLowLod", o(offsetof(BloomUpParams, lowLod))},
                                                       {"uBaseLod", o(offsetof(BloomUpParams, baseLod))},
                                                       {"uHasBase", o(offsetof(BloomUpParams, hasBase))}}));
-  const BlockLayout mix =
-      blockLayout("post/bloom_mix.comp.glsl", "BloomMixParams", {"uIntensity", "uInvLevels"});
-  EXPECT_EQ(mix.binding, GLint(slots::kPassBlock));
-  EXPECT_EQ(mix.size, o(sizeof(BloomMixParams)));
-  EXPECT_EQ(mix.offsets,
-            (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
-                                          {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}));
+  // The mix pass and the composite that folds the mix in share the block (glsl/post/bloom_mix.glsl).
+  for (const char* shader : {"post/bloom_mix.comp.glsl", "composite/composite.comp.glsl"}) {
+    const BlockLayout mix = blockLayout(shader, "BloomMixParams", {"uIntensity", "uInvLevels"});
+    EXPECT_EQ(mix.binding, GLint(slots::kPassBlock)) << shader;
+    EXPECT_EQ(mix.size, o(sizeof(BloomMixParams))) << shader;
+    EXPECT_EQ(mix.offsets,
+              (std::map<std::string, GLint>{{"uIntensity", o(offsetof(BloomMixParams, intensity))},
+                                            {"uInvLevels", o(offsetof(BloomMixParams, invLevels))}}))
+        << shader;
+  }
   EXPECT_NO_GL_ERRORS();
 }
 
