@@ -55,4 +55,10 @@ void Texture::setWrap(GLenum wrap) {
   glTextureParameteri(id_, GL_TEXTURE_WRAP_R, static_cast<GLint>(wrap));
 }
 
+Texture onePixelTexture(GLenum internalFormat, const std::array<float, 4>& rgba, std::string_view label) {
+  Texture t({GL_TEXTURE_2D, internalFormat, 1, 1, 1, 1}, label);
+  t.upload(0, GL_RGBA, GL_FLOAT, rgba.data());
+  return t;
+}
+
 } // namespace terranaut::gl

@@ -4,6 +4,7 @@
 #include "gl/gl.h"
 #include "gl/unique_name.h"
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string_view>
@@ -67,5 +68,9 @@ public:
 private:
   TextureDesc desc_{};
 };
+
+// A 1x1 2D texture holding one RGBA value (converted to internalFormat on upload): the stand-in a pass
+// binds where an optional input is absent (no cloud overlay, no cloud shadow, white AO or albedo).
+Texture onePixelTexture(GLenum internalFormat, const std::array<float, 4>& rgba, std::string_view label);
 
 } // namespace terranaut::gl

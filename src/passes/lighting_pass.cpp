@@ -49,12 +49,6 @@ gl::Texture makeApproxBrdfLut() {
 
 const CloudUniforms kNoCloudParams{}; // shadowU.w = 0: cloudShadowTransmittance() returns 1
 
-gl::Texture makeNoCloudShadow() {
-  gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1}, "lighting.noCloudShadow");
-  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  t.upload(0, GL_RGBA, GL_FLOAT, zero);
-  return t;
-}
 } // namespace
 
 std::vector<std::string> lightingDefines(int pcfSide, bool aerialLut, int cascadeCount, bool whiteAo) {
@@ -83,7 +77,8 @@ DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int p
                                     lightingDefines(pcfSide, aerialLut, cascadeCount, whiteAo))),
       aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
-      fallbackLut_(makeApproxBrdfLut()), noCloudShadow_(makeNoCloudShadow()),
+      fallbackLut_(makeApproxBrdfLut()),
+      noCloudShadow_(gl::onePixelTexture(GL_RGBA16F, {0.0f, 0.0f, 0.0f, 0.0f}, "lighting.noCloudShadow")),
       noCloudParams_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, &kNoCloudParams,
                                     "lighting.noCloudParams"}),
       shadowSampler_({GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL},

@@ -39,13 +39,6 @@ float halton(int index, int base) {
   return r;
 }
 
-gl::Texture makeWhite(const char* label) {
-  gl::Texture t({GL_TEXTURE_2D, GL_R8, 1, 1, 1, 1}, label);
-  const std::uint8_t one = 255;
-  t.upload(0, GL_RED, GL_UNSIGNED_BYTE, &one);
-  return t;
-}
-
 bool hasPolygonOffsetClamp() {
   return gl::queryCaps().polygonOffsetClamp && glPolygonOffsetClamp != nullptr;
 }
@@ -59,7 +52,8 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       shadowUbo_(
           gl::BufferDesc{sizeof(ShadowUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "renderer.shadowUbo"}),
       output_({GL_TEXTURE_2D, GL_RGBA8, size.x, size.y, 1, 1}, "renderer.output"),
-      whiteAo_(makeWhite("renderer.whiteAo")), shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
+      whiteAo_(gl::onePixelTexture(GL_R8, {1.0f, 1.0f, 1.0f, 1.0f}, "renderer.whiteAo")),
+      shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
       lighting_(loader, options.shadowPcfSide, options.features.sky && options.atmosphereQuality.aerialLut,
                 options.cascades.count, !options.features.gtao),
       exposure_(loader), gizmo_(loader), composite_(loader) {

@@ -148,7 +148,8 @@ private:
   std::unique_ptr<Atmosphere> atmosphere_;
   std::unique_ptr<DynamicSky> sky_;
   std::unique_ptr<AerialLut> aerialLut_; // low preset: aerial perspective folded into the lighting
-  std::unique_ptr<ShadingPass> shading_; // low preset: sky + lighting + gizmo + cloud composite, one pass
+  std::unique_ptr<ShadingPass>
+      shading_; // with mergedShading (on in no preset): sky + lighting + gizmo + cloud composite, one pass
   std::unique_ptr<Gtao> gtao_;
   std::unique_ptr<PlanetClouds> clouds_;
   std::unique_ptr<Taa> taa_;

@@ -8,21 +8,12 @@
 
 namespace terranaut::passes {
 
-namespace {
-gl::Texture makeNoOverlay() {
-  gl::Texture t({GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1}, "shading.noOverlay");
-  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  t.upload(0, GL_RGBA, GL_FLOAT, zero);
-  return t;
-}
-} // namespace
-
 ShadingPass::ShadingPass(const gl::ShaderLoader& loader, const DeferredLightingPass& lighting, int pcfSide,
                          int cascadeCount, bool whiteAo)
     : lighting_(lighting),
       program_(gl::Program::compute(loader, "lighting/shading.comp.glsl",
                                     lightingDefines(pcfSide, true, cascadeCount, whiteAo))),
-      noOverlay_(makeNoOverlay()) {}
+      noOverlay_(gl::onePixelTexture(GL_RGBA16F, {0.0f, 0.0f, 0.0f, 0.0f}, "shading.noOverlay")) {}
 
 ShadingPass::Outputs ShadingPass::add(rg::RenderGraph& graph, glm::ivec2 size, const Inputs& in) {
   struct Data {

@@ -53,9 +53,7 @@ AstronautRenderer::AstronautRenderer(const Model& model, const gl::ShaderLoader&
         gl::Buffer(gl::BufferDesc{skinnedBytes, 0, nullptr, name_ + ".skinned" + std::to_string(i)});
   glVertexArrayElementBuffer(vao_.id(), indices_.id());
 
-  white_ = gl::Texture({GL_TEXTURE_2D, GL_SRGB8_ALPHA8, 1, 1, 1, 1}, name_ + ".white");
-  const std::uint8_t white[4] = {255, 255, 255, 255};
-  white_.upload(0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  white_ = gl::onePixelTexture(GL_SRGB8_ALPHA8, {1.0f, 1.0f, 1.0f, 1.0f}, name_ + ".white");
   for (const Texture& t : model.textures) {
     const bool ok =
         t.width > 0 && t.height > 0 && t.rgba.size() == std::size_t(t.width) * std::size_t(t.height) * 4;
