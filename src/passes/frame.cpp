@@ -33,23 +33,29 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   f.cloudShadow = cloudShadow ? *cloudShadow : lighting_.noCloudShadow(g);
 
   rg::TextureHandle hdr;
-  if (shading_) { // mergedShading: one pass shades every pixel (shading_pass.h); the clouds are marched first
-    const AtmosphereLutData skyLuts = atmosphere_->addFrameLuts(g);
-    const AerialLutData aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
-                                                 options_.planetRadius + options_.atmosphereHeight);
-    std::optional<CloudOverlayData> clouds;
-    if (clouds_)
-      clouds = clouds_->addMarch(g, f.gbuffer.depth, &skyLuts, in, renderSize_);
-    const BrushGizmoParams gizmo =
-        in.brush.visible ? brushGizmoParams(in.brush, view_.viewProj, renderSize_) : BrushGizmoParams{};
-    const ShadingPass::Outputs out = shading_->add(g, renderSize_,
-                                                   {f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, aerial,
-                                                    skyLuts, clouds, gizmo, atmosphere_->uniformBuffer()});
-    f.hdrLit = out.lit;
-    f.exposure = exposure_.add(g, f.hdrLit, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
-    f.hdrScene = hdr = out.hdr;
+  if (shading_) {
+    hdr = addMergedShading(g, in, f); // no preset: one Shading pass (shading_pass.h)
   } else {
-    hdr = addSeparateShading(g, in, f);
+    // The sky writes the pixels without geometry, the lighting the others: no clear needed.
+    hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
+    AtmosphereLutData skyLuts; // the sky pass's LUTs, which light and haze the clouds
+    if (atmosphere_)
+      hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts);
+    DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}};
+    if (aerialLut_) // the low preset hazes in the lighting; the gizmo is then drawn unhazed
+      lit.aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
+                                   options_.planetRadius + options_.atmosphereHeight);
+    hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, lit);
+    f.hdrLit = hdr;
+    f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
+
+    if (in.brush.visible)
+      hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush, view_.viewProj);
+    if (atmosphere_ && !aerialLut_)
+      hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
+    if (clouds_ && in.clouds)
+      hdr = clouds_->add(g, hdr, f.gbuffer.depth, atmosphere_ ? &skyLuts : nullptr, in, renderSize_);
+    f.hdrScene = hdr;
   }
 
   if (taa_)
@@ -67,32 +73,25 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
   return f;
 }
 
-// Without mergedShading (every preset): Sky, DeferredLighting, Exposure, BrushGizmo, AerialPerspective and
-// the clouds as passes of their own; sets f.hdrLit, f.exposure and f.hdrScene and returns f.hdrScene.
-rg::TextureHandle Renderer::addSeparateShading(rg::RenderGraph& g, const FrameInputs& in, FrameResources& f) {
-  // The sky writes the pixels without geometry, the lighting the others: no clear needed.
-  rg::TextureHandle hdr =
-      g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
-  AtmosphereLutData skyLuts; // the sky pass's LUTs, which light and haze the clouds
-  if (atmosphere_)
-    hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts);
-  DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}};
-  if (aerialLut_) // the low preset hazes in the lighting; the gizmo is then drawn unhazed
-    lit.aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
-                                 options_.planetRadius + options_.atmosphereHeight);
-  hdr = lighting_.add(g, hdr, f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, lit);
-  f.hdrLit = hdr;
-  f.exposure = exposure_.add(g, hdr, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
-
-  if (in.brush.visible)
-    hdr = gizmo_.add(g, hdr, f.gbuffer.depth, in.brush, view_.viewProj);
-  if (atmosphere_ && !aerialLut_)
-    hdr = atmosphere_->addAerialPerspectivePass(g, hdr, f.gbuffer.depth);
-  if (clouds_ && in.clouds)
-    hdr = clouds_->add(g, hdr, f.gbuffer.depth, atmosphere_ ? &skyLuts : nullptr, in, renderSize_);
-  f.hdrScene = hdr;
-
-  return hdr;
+// With mergedShading (on in no preset): the clouds are marched first, then one Shading pass shades
+// every pixel (sky, lighting, gizmo, cloud composite); sets f.hdrLit, f.exposure and f.hdrScene and
+// returns f.hdrScene.
+rg::TextureHandle Renderer::addMergedShading(rg::RenderGraph& g, const FrameInputs& in, FrameResources& f) {
+  const AtmosphereLutData skyLuts = atmosphere_->addFrameLuts(g);
+  const AerialLutData aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
+                                               options_.planetRadius + options_.atmosphereHeight);
+  std::optional<CloudOverlayData> clouds;
+  if (clouds_)
+    clouds = clouds_->addMarch(g, f.gbuffer.depth, &skyLuts, in, renderSize_);
+  const BrushGizmoParams gizmo =
+      in.brush.visible ? brushGizmoParams(in.brush, view_.viewProj, renderSize_) : BrushGizmoParams{};
+  const ShadingPass::Outputs out = shading_->add(g, renderSize_,
+                                                 {f.gbuffer, f.shadow, f.ao, f.ibl, f.cloudShadow, aerial,
+                                                  skyLuts, clouds, gizmo, atmosphere_->uniformBuffer()});
+  f.hdrLit = out.lit;
+  f.exposure = exposure_.add(g, f.hdrLit, {in.autoExposure, in.fixedExposure, in.dt, options_.metering});
+  f.hdrScene = out.hdr;
+  return out.hdr;
 }
 
 // The IBL maps: the first frame bakes them whole; later gate firings re-bake one step per frame into

@@ -131,7 +131,7 @@ private:
   void updateUniforms(const FrameInputs& in);
   GeometryBufferHandles importGeometry(rg::RenderGraph& graph) const;
   IblData skyIbl(rg::RenderGraph& graph, const FrameInputs& in);
-  rg::TextureHandle addSeparateShading(rg::RenderGraph& graph, const FrameInputs& in, FrameResources& f);
+  rg::TextureHandle addMergedShading(rg::RenderGraph& graph, const FrameInputs& in, FrameResources& f);
 
   RendererOptions options_;
   glm::ivec2 size_, renderSize_;
