@@ -75,7 +75,14 @@ vec3 shadeDeferred(ivec2 p, float depth) {
   vec2 env = texture(uBrdfLut, vec2(ndv, rough)).rg;
   vec3 irr = texture(uIrradiance, n).rgb;
   vec3 r = reflect(-v, n);
-  vec3 pre = textureLod(uPrefiltered, r, rough * uPrefilteredMaxMip).rgb;
+  float specLod = rough * uPrefilteredMaxMip;
+#ifdef AERIAL_LUT
+  // The low preset (the only one with AERIAL_LUT): the nearest prefiltered mip. llvmpipe filters the
+  // second mip of a trilinear lookup only when some lane needs it (a fractional lod), and that second
+  // mip was about a sixth of this pass at 448x252; the rough terrain's reflection barely changes.
+  specLod = floor(specLod + 0.5);
+#endif
+  vec3 pre = textureLod(uPrefiltered, r, specLod).rgb;
   vec3 ambient = ((1.0 - fr) * diffColor * irr + pre * (f0 * env.x + env.y)) * ao * uIblIntensity;
 
   vec3 color = (direct + ambient) * horizonFade;

@@ -11,7 +11,8 @@ layout(std140, binding = SHADOW_BLOCK) uniform ShadowBlock {
   vec4 uShadowTowardSun;
 };
 
-// PCF kernel side (quality presets, src/passes/quality.h): 4 = 16 taps, 2 = 4 taps.
+// PCF kernel side (quality presets, src/passes/quality.h): 4 = 16 taps, 2 = 4 taps, 1 = one
+// bilinear compare (the low preset).
 #ifndef SHADOW_PCF_SIDE
 #define SHADOW_PCF_SIDE 4
 #endif

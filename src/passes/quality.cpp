@@ -11,12 +11,14 @@ QualitySettings qualitySettings(Quality q) {
   s.quality = q;
   switch (q) {
   case Quality::Low:
-    // Shadows: one cascade over the planet's bounding sphere and a 2x2 bilinear kernel (3x3-texel
+    // Shadows: one cascade over the planet's bounding sphere and one bilinear compare (2x2-texel
     // footprint). Two frustum cascades spent half the shadow cost on the far one, which covered a few
     // percent of the pixels; the planet's sphere (radius ~33) has texels 1.4x the old near cascade's.
+    // The 2x2 kernel's three extra compares cost ~1 ms of DeferredLighting's ~6.5 (448x252, llvmpipe)
+    // for slightly softer edges, which TAA's jitter mostly gives back (README "Quality presets").
     s.shadowCascades = 1;
     s.shadowWorldFit = true;
-    s.shadowPcfSide = 2;
+    s.shadowPcfSide = 1;
     s.shadowResolutionCap = 1024;
     // GTAO stays off: even at 1 direction x 4 steps its three passes cost ~9 ms of a 200 ms loaded
     // llvmpipe frame at 640x360 (issue 16 measure), several times the 1 ms low can spare.

@@ -23,7 +23,7 @@ enum class Quality { Low, Medium, High };
 struct QualitySettings {
   Quality quality = Quality::High;
   int shadowCascades = 4; // 1..kCascadeCount active cascades over the same shadow distance
-  int shadowPcfSide = 4;  // taps per side of the PCF kernel (4 = 16 bilinear taps, 2 = 4 taps)
+  int shadowPcfSide = 4;  // taps per side of the PCF kernel (4 = 16 bilinear taps, 2 = 4, 1 = 1)
   int shadowResolutionCap = 2048;
   // One cascade over the whole world's bounding sphere (CascadeParams::worldRadius) instead of the
   // camera's frustum slices: on the small planet that sphere is smaller than any far slice's.

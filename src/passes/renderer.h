@@ -52,7 +52,7 @@ struct RendererOptions {
   MeteringParams metering;
   rg::TimingMode timing = rg::TimingMode::GpuQueries;
   bool jitter = false;   // TAA sub-pixel jitter in the projection (only with features.taa)
-  int shadowPcfSide = 4; // PCF kernel side (quality presets: 2 on low)
+  int shadowPcfSide = 4; // PCF kernel side (quality presets: 1 on low)
   // Internal resolution / output resolution: every pass runs at renderSize(), the composite upsamples
   // to size() (bilinear) and the HUD draws at size(). Below 1 on llvmpipe's low preset (quality.cpp).
   float renderScale = 1.0f;

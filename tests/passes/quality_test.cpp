@@ -15,7 +15,7 @@ TEST(QualityPresets, NamesDefaultsAndDescriptions) {
   EXPECT_EQ(defaultQuality(std::nullopt, false), Quality::High);
   EXPECT_EQ(defaultQuality(Quality::Medium, true), Quality::Medium);
   EXPECT_EQ(describeQuality(qualitySettings(Quality::Low)).front(),
-            "Shadows: 1 cascade fitted to the planet, 4-tap PCF, up to 1024 px");
+            "Shadows: 1 cascade fitted to the planet, 1-tap PCF, up to 1024 px");
 }
 
 TEST(QualityPresets, LowIsCheaperThanMediumIsCheaperThanHigh) {
