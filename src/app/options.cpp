@@ -2,6 +2,7 @@
 #include "app/options.h"
 
 #include "io/message_text.h"
+#include "terranaut_paths.h"
 
 #include <array>
 #include <charconv>
@@ -9,6 +10,11 @@
 #include <utility>
 
 namespace terranaut::app {
+
+std::string defaultShaderDir() {
+  return TERRANAUT_SOURCE_DIR "/glsl";
+}
+
 namespace {
 
 // A setter returns an error text (without the flag name) or empty on success.

@@ -2,7 +2,6 @@
 // so a flag cannot be accepted without being documented.
 #pragma once
 
-#include "terranaut_paths.h"
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -10,6 +9,10 @@
 #include <vector>
 
 namespace terranaut::app {
+
+// <this checkout>/glsl. Defined in options.cpp: the generated absolute path stays out of this header, so
+// the files that include it compile to the same text in every checkout (ccache hits across worktrees).
+std::string defaultShaderDir();
 
 enum class Backend { Auto, Glfw, Egl, OSMesa };
 enum class AstronautFix { None, Fbx2Gltf };
@@ -61,12 +64,12 @@ struct Options {
   bool noTaa = false;
   DebugView view = DebugView::Final;
   SceneKind scene = SceneKind::Game;
-  std::string shaderDir = TERRANAUT_SOURCE_DIR "/glsl";
-  bool noDebug = false;                // --no-debug: no KHR_debug context
-  std::optional<QualityLevel> quality; // unset: low on a software renderer, high on a GPU
-  std::optional<float> renderScale;    // --render-scale S: overrides the preset's internal resolution
-  std::string save;                    // --save FILE: write the game there at the end of the run
-  std::string load;                    // --load FILE: start from this save
+  std::string shaderDir = defaultShaderDir(); // <source>/glsl (options.cpp, so this header is checkout-free)
+  bool noDebug = false;                       // --no-debug: no KHR_debug context
+  std::optional<QualityLevel> quality;        // unset: low on a software renderer, high on a GPU
+  std::optional<float> renderScale;           // --render-scale S: overrides the preset's internal resolution
+  std::string save;                           // --save FILE: write the game there at the end of the run
+  std::string load;                           // --load FILE: start from this save
   std::string dataDir;          // --data-dir DIR: quick slot and autosave folder (default: app/save_slots.h)
   std::optional<bool> autosave; // --autosave on|off; unset: on in a window, off headless
   // Issue 18: session recording, periodic screenshots, timedemo, profiler overlay.
