@@ -44,6 +44,13 @@
 #define SHADING_SKY_VIEW_UNIT 16
 #define SHADING_LIT_IMAGE 1
 
+// Tile lists (tiles/*.glsl, src/passes/tile_classify.h): TileClassify writes the sky and geometry
+// lists; the sky and the deferred lighting each read their own list (and dispatch over it) at
+// TILE_LIST_BUFFER.
+#define TILE_SKY_BUFFER 0
+#define TILE_GEOMETRY_BUFFER 1
+#define TILE_LIST_BUFFER 0
+
 // Debug views (debug/debug_view.comp.glsl).
 #define DEBUG_HDR_UNIT 7
 #define DEBUG_SKY_UNIT 8

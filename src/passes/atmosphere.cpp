@@ -5,12 +5,15 @@
 #include "gl/debug_output.h"
 #include "passes/render_data.h"
 #include "passes/slots.h"
+#include "passes/tile_classify.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace terranaut::passes {
 
@@ -28,7 +31,7 @@ gl::Texture lut(int w, int h, const char* label) {
 }
 } // namespace
 
-Atmosphere::Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality q)
+Atmosphere::Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality q, bool tiledSky)
     : settings_(earthLikeAtmosphere(20.0f, 12.0f)), quality_(q),
       transmittanceProg_(gl::Program::compute(loader, "sky/transmittance_lut.comp.glsl",
                                               {def("TRANSMITTANCE_STEPS", q.transmittanceSteps)})),
@@ -39,10 +42,12 @@ Atmosphere::Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality q)
                                         {"FROM_VIEW_BLOCK", def("SKY_VIEW_STEPS", q.skyViewSteps)})),
       skyViewBakeProg_(gl::Program::compute(loader, "sky/sky_view_lut.comp.glsl",
                                             {def("SKY_VIEW_STEPS", q.skyViewSteps)})),
-      skyProg_(gl::Program::compute(loader, "sky/sky.comp.glsl")),
+      skyProg_(gl::Program::compute(loader, "sky/sky.comp.glsl",
+                                    tiledSky ? std::vector<std::string>{"TILE_LIST"}
+                                             : std::vector<std::string>{})),
       aerialProg_(gl::Program::compute(loader, "sky/aerial_perspective.comp.glsl",
                                        {def("AERIAL_STEPS", q.aerialSteps)})),
-      transmittance_(lut(kTransmittanceW, kTransmittanceH, "atmosphere.transmittance")),
+      tiledSky_(tiledSky), transmittance_(lut(kTransmittanceW, kTransmittanceH, "atmosphere.transmittance")),
       multiScat_(lut(kMultiScatSize, kMultiScatSize, "atmosphere.multiScattering")),
       skyView_(lut(kSkyViewW, kSkyViewH, "atmosphere.skyView")),
       ubo_({.size = sizeof(AtmosphereGpu), .flags = GL_DYNAMIC_STORAGE_BIT, .label = "atmosphere.ubo"}) {
@@ -194,6 +199,8 @@ void Atmosphere::dispatchOverHdr(const gl::Program& prog, GLuint hdr, GLuint dep
 }
 
 void Atmosphere::dispatchSky(GLuint hdr, GLuint depth, int width, int height) const {
+  if (tiledSky_)
+    throw std::logic_error("Atmosphere::dispatchSky: built with tiledSky (the sky needs a tile list)");
   dispatchOverHdr(skyProg_, hdr, depth, width, height, skyView_.id());
 }
 
@@ -230,10 +237,15 @@ AtmosphereLutData Atmosphere::addFrameLuts(rg::RenderGraph& g) {
 }
 
 rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle hdr, rg::TextureHandle depth,
-                                         AtmosphereLutData* lutsOut) {
+                                         AtmosphereLutData* lutsOut, rg::BufferHandle skyTiles) {
+  if (tiledSky_ != skyTiles.valid())
+    throw std::invalid_argument(tiledSky_
+                                    ? "Atmosphere::addSkyPass: built with tiledSky but given no sky tiles"
+                                    : "Atmosphere::addSkyPass: given sky tiles but not built with tiledSky");
   const AtmosphereLutData luts = addFrameLuts(g);
   struct SkyData {
     rg::TextureHandle hdr, depth, skyView;
+    rg::BufferHandle tiles;
   };
   const auto& sky = g.addPass<SkyData>(
       "Sky",
@@ -242,11 +254,22 @@ rg::TextureHandle Atmosphere::addSkyPass(rg::RenderGraph& g, rg::TextureHandle h
         b.read(luts.multiScat, rg::Usage::Sampled); // bound by bindShared
         d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
         d.depth = b.read(depth, rg::Usage::Sampled);
+        if (skyTiles.valid())
+          d.tiles = readTileList(b, skyTiles);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this](const SkyData& d, rg::PassResources& res) {
         const auto& desc = res.desc(d.hdr);
-        dispatchSky(res.texture(d.hdr), res.texture(d.depth), desc.width, desc.height);
+        if (!d.tiles.valid()) {
+          dispatchSky(res.texture(d.hdr), res.texture(d.depth), desc.width, desc.height);
+          return;
+        }
+        // The tiles holding a sky pixel only (tile_classify.h); bound as dispatchOverHdr binds.
+        bindShared(res.texture(d.skyView), multiScat_.id());
+        gl::ScopedBindings bind;
+        bind.texture(slots::kDepth, res.texture(d.depth))
+            .image(slots::kOutImage, res.texture(d.hdr), GL_READ_WRITE, GL_RGBA16F);
+        dispatchOverTiles(bind, skyProg_, res.buffer(d.tiles));
       });
   if (lutsOut)
     *lutsOut = luts;

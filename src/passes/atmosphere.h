@@ -43,7 +43,9 @@ public:
   static constexpr float kSkyViewGateAngle = 0.02f;  // rad of sun zenith angle (game::kIblBakeAngle)
   static constexpr float kSkyViewGateHeight = 0.05f; // world units of camera height (0.4% of the atmosphere)
 
-  explicit Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality quality = {});
+  // tiledSky: the Sky pass dispatches over TileClassify's sky list (addSkyPass's skyTiles, then
+  // required; src/passes/tile_classify.h) instead of the whole target; dispatchSky is then refused.
+  explicit Atmosphere(const gl::ShaderLoader& loader, AtmosphereQuality quality = {}, bool tiledSky = false);
 
   // Planet mode (the only mode): Earth-like atmosphere rescaled to the planet, see earthLikeAtmosphere.
   // earthKm: the Earth altitude mapped onto atmosphereHeight (keep 40 * height / 12 to keep the air
@@ -68,7 +70,8 @@ public:
   AtmosphereLutData addFrameLuts(render_graph::RenderGraph& g);
   render_graph::TextureHandle addSkyPass(render_graph::RenderGraph& g, render_graph::TextureHandle hdr,
                                          render_graph::TextureHandle depth,
-                                         AtmosphereLutData* lutsOut = nullptr);
+                                         AtmosphereLutData* lutsOut = nullptr,
+                                         render_graph::BufferHandle skyTiles = {});
   // Attenuates lit geometry (depth > 0) by the view-ray transmittance and adds the in-scatter up to
   // the surface: run after lighting. Reads and writes hdr in place.
   render_graph::TextureHandle addAerialPerspectivePass(render_graph::RenderGraph& g,
@@ -107,6 +110,7 @@ private:
   AtmosphereSettings settings_;
   AtmosphereQuality quality_;
   gl::Program transmittanceProg_, multiScatProg_, skyViewProg_, skyViewBakeProg_, skyProg_, aerialProg_;
+  bool tiledSky_; // skyProg_ has TILE_LIST
   gl::Texture transmittance_, multiScat_, skyView_;
   gl::Buffer ubo_;
   bool dirty_ = true;

@@ -7,6 +7,7 @@
 #include "passes/atmosphere.h"
 #include "passes/dynamic_sky.h"
 #include "passes/renderer.h"
+#include "passes/tile_classify.h"
 
 #include <optional>
 #include <utility>
@@ -39,9 +40,11 @@ FrameResources Renderer::buildFrame(rg::RenderGraph& g, const FrameInputs& in) {
     // The sky writes the pixels without geometry, the lighting the others: no clear needed.
     hdr = g.createTexture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, renderSize_.x, renderSize_.y, 1, 1});
     AtmosphereLutData skyLuts; // the sky pass's LUTs, which light and haze the clouds
+    const TileListData tiles =
+        tiles_ ? tiles_->add(g, f.gbuffer.depth) : TileListData{}; // sky/geometry tiles
     if (atmosphere_)
-      hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts);
-    DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}};
+      hdr = atmosphere_->addSkyPass(g, hdr, f.gbuffer.depth, &skyLuts, tiles.sky);
+    DeferredLightingPass::Params lit{!atmosphere_, options_.skyColor, {}, tiles.geometry};
     if (aerialLut_) // the low preset hazes in the lighting; the gizmo is then drawn unhazed
       lit.aerial = aerialLut_->add(g, *atmosphere_, skyLuts, in.camera.position,
                                    options_.planetRadius + options_.atmosphereHeight);

@@ -1,8 +1,10 @@
-// DeferredLightingPass: one 8x8-workgroup compute dispatch over the render target.
+// DeferredLightingPass: one 8x8-workgroup compute dispatch over the render target, or over the tiles
+// TileClassify listed as holding geometry.
 #include "passes/lighting_pass.h"
 
 #include "passes/cloud_layout.h"
 #include "passes/slots.h"
+#include "passes/tile_classify.h"
 
 #include <array>
 #include <cmath>
@@ -71,11 +73,21 @@ LightingParams DeferredLightingPass::block(const Params& params, const IblData& 
   return block;
 }
 
+namespace {
+std::vector<std::string> withTileList(std::vector<std::string> defines, bool tiled) {
+  if (tiled)
+    defines.emplace_back("TILE_LIST");
+  return defines;
+}
+} // namespace
+
 DeferredLightingPass::DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide, bool aerialLut,
-                                           int cascadeCount, bool whiteAo)
-    : program_(gl::Program::compute(loader, "lighting/deferred.comp.glsl",
-                                    lightingDefines(pcfSide, aerialLut, cascadeCount, whiteAo))),
-      aerialLut_(aerialLut), fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
+                                           int cascadeCount, bool whiteAo, bool tiled)
+    : program_(gl::Program::compute(
+          loader, "lighting/deferred.comp.glsl",
+          withTileList(lightingDefines(pcfSide, aerialLut, cascadeCount, whiteAo), tiled))),
+      aerialLut_(aerialLut), tiled_(tiled),
+      fallbackIrradiance_(makeConstantCube("lighting.fallbackIrradiance")),
       fallbackPrefiltered_(makeConstantCube("lighting.fallbackPrefiltered")),
       fallbackLut_(makeApproxBrdfLut()),
       noCloudShadow_(gl::onePixelTexture(GL_RGBA16F, {0.0f, 0.0f, 0.0f, 0.0f}, "lighting.noCloudShadow")),
@@ -169,15 +181,21 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
   struct Data {
     LightingReads in;
     rg::TextureHandle hdr;
-    rg::BufferHandle cloudParams;
+    rg::BufferHandle cloudParams, tiles;
   };
   if (aerialLut_ && !(params.aerial.inScatter.valid() && params.aerial.transmittance.valid()))
     throw std::invalid_argument("DeferredLightingPass: built with aerialLut but given no aerial LUT");
+  if (tiled_ != params.geometryTiles.valid() || (tiled_ && params.writeSky))
+    throw std::invalid_argument(tiled_ ? "DeferredLightingPass: built tiled but given no geometry tiles or "
+                                         "asked to write the sky (the tiles skip sky-only tiles)"
+                                       : "DeferredLightingPass: given geometry tiles but not built tiled");
   const Data& d = graph.addPass<Data>(
       "DeferredLighting",
       [&](rg::PassBuilder& b, Data& data) {
         data.in = declareReads(b, g, shadow, ao, ibl, clouds, aerialLut_ ? &params.aerial : nullptr);
         data.cloudParams = b.read(clouds.params, rg::Usage::Uniform);
+        if (params.geometryTiles.valid())
+          data.tiles = readTileList(b, params.geometryTiles);
         data.hdr = b.write(hdr, rg::Usage::StorageWrite);
       },
       [this, lit = block(params, ibl)](const Data& data, rg::PassResources& res) {
@@ -188,6 +206,10 @@ rg::TextureHandle DeferredLightingPass::add(rg::RenderGraph& graph, rg::TextureH
         bind.uniformBuffer(slots::kCloudBlock, res.buffer(data.cloudParams))
             .uniformBuffer(slots::kPassBlock, params_.id())
             .image(slots::kOutImage, res.texture(data.hdr), GL_WRITE_ONLY, GL_RGBA16F);
+        if (data.tiles.valid()) { // the tiles holding a geometry pixel only
+          dispatchOverTiles(bind, program_, res.buffer(data.tiles));
+          return;
+        }
         const auto& desc = res.desc(data.hdr);
         program_.dispatchCovering(desc.width, desc.height);
       });

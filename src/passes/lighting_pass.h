@@ -56,8 +56,10 @@ public:
   // aerialLut: the program applies Params::aerial (the low preset's froxel aerial perspective).
   // cascadeCount: the most cascades the frame draws; 1 compiles the cascade blend band out.
   // whiteAo: the frame has no AO pass (AoData is the 1x1 white map); the program reads 1 instead.
+  // tiled: add() dispatches over TileClassify's geometry list (Params::geometryTiles, then required,
+  // and writeSky false: a sky pass fills the rest; src/passes/tile_classify.h).
   explicit DeferredLightingPass(const gl::ShaderLoader& loader, int pcfSide = 4, bool aerialLut = false,
-                                int cascadeCount = 4, bool whiteAo = false);
+                                int cascadeCount = 4, bool whiteAo = false, bool tiled = false);
   void setIbl(const IblTextures& ibl) { ibl_ = ibl; }
   const IblTextures& ibl() const { return ibl_; }
   IblTextures fallbackIbl() const;
@@ -67,7 +69,8 @@ public:
   struct Params {
     bool writeSky = true; // false when a sky pass already wrote the depth == 0 pixels of hdr
     glm::vec3 skyColor{0.0f};
-    AerialLutData aerial; // applied when the pass was built with aerialLut (then required)
+    AerialLutData aerial;           // applied when the pass was built with aerialLut (then required)
+    rg::BufferHandle geometryTiles; // TileListData::geometry when the pass was built tiled (then required)
   };
   // The LightingParams block for these params and IBL maps.
   static LightingParams block(const Params& params, const IblData& ibl);
@@ -88,7 +91,7 @@ public:
 
 private:
   gl::Program program_;
-  bool aerialLut_;
+  bool aerialLut_, tiled_;
   gl::Texture fallbackIrradiance_, fallbackPrefiltered_, fallbackLut_, noCloudShadow_;
   gl::Buffer noCloudParams_; // zero cloud block: cShadowU.w = 0 reads as "no cloud shadow map"
   gl::Sampler shadowSampler_, cubeSampler_, linearSampler_;

@@ -39,6 +39,11 @@ float halton(int index, int base) {
   return r;
 }
 
+// Sky and lighting over TileClassify's lists (tile_classify.h): needs the sky pass to fill the sky tiles.
+bool tiledShading(const RendererOptions& o) {
+  return o.tileClassify && o.features.sky && !o.mergedShading;
+}
+
 bool hasPolygonOffsetClamp() {
   return gl::queryCaps().polygonOffsetClamp && glPolygonOffsetClamp != nullptr;
 }
@@ -55,7 +60,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
       whiteAo_(gl::onePixelTexture(GL_R8, {1.0f, 1.0f, 1.0f, 1.0f}, "renderer.whiteAo")),
       shadow_(options.shadowResolution, hasPolygonOffsetClamp()),
       lighting_(loader, options.shadowPcfSide, options.features.sky && options.atmosphereQuality.aerialLut,
-                options.cascades.count, !options.features.gtao),
+                options.cascades.count, !options.features.gtao, tiledShading(options)),
       exposure_(loader), gizmo_(loader), composite_(loader) {
   options_.cascades.resolution = options.shadowResolution;
   auto progress = [&](float p, const char* label) {
@@ -65,7 +70,9 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
   const FrameFeatures& f = options.features;
   if (f.sky) {
     progress(0.55f, "Computing the atmosphere");
-    atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality);
+    atmosphere_ = std::make_unique<Atmosphere>(loader, options.atmosphereQuality, tiledShading(options));
+    if (tiledShading(options))
+      tiles_ = std::make_unique<TileClassifyPass>(loader);
     atmosphere_->setPlanet(options.planetRadius, options.atmosphereHeight, options.atmosphereEarthKm);
     sky_ = std::make_unique<DynamicSky>(loader, *atmosphere_, options.skyBakeExposure, options.skyQuality);
     if (options.atmosphereQuality.aerialLut)

@@ -21,6 +21,7 @@
 #include "passes/lighting_pass.h"
 #include "passes/shading_pass.h"
 #include "passes/taa.h"
+#include "passes/tile_classify.h"
 #include "render_graph/gl_backend.h"
 #include "render_graph/render_graph.h"
 
@@ -59,6 +60,10 @@ struct RendererOptions {
   // Sky, lighting, gizmo and cloud composite in one pass (ShadingPass; the low preset). Needs the sky
   // feature with atmosphereQuality.aerialLut (the aerial perspective folded into the lighting).
   bool mergedShading = false;
+  // The Sky and DeferredLighting passes dispatch only over the 8x8 tiles TileClassify found sky or
+  // geometry in (src/passes/tile_classify.h; with the sky feature, not with mergedShading). The image is
+  // byte-equal either way (tests/passes/tile_classify_test.cpp); off only to compare.
+  bool tileClassify = true;
   FrameFeatures features;
   // Drawers cull their draws per view (GeometryDrawer::addCullPass: the planet's chunks). The image is
   // the same either way (tests/planet/chunk_cull_test.cpp); off only to compare.
@@ -150,6 +155,7 @@ private:
   std::unique_ptr<AerialLut> aerialLut_; // low preset: aerial perspective folded into the lighting
   std::unique_ptr<ShadingPass>
       shading_; // with mergedShading (on in no preset): sky + lighting + gizmo + cloud composite, one pass
+  std::unique_ptr<TileClassifyPass> tiles_; // tileClassify with the sky feature, without mergedShading
   std::unique_ptr<Gtao> gtao_;
   std::unique_ptr<PlanetClouds> clouds_;
   std::unique_ptr<Taa> taa_;

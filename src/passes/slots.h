@@ -41,6 +41,11 @@ inline constexpr GLuint kShadingMultiScatLut = 15;     // SHADING_MULTISCAT_UNIT
 inline constexpr GLuint kShadingSkyViewLut = 16;       // SHADING_SKY_VIEW_UNIT
 inline constexpr GLuint kShadingLitImage = 1;          // SHADING_LIT_IMAGE
 
+// Tile lists (src/passes/tile_classify.h).
+inline constexpr GLuint kTileSkyBuffer = 0;      // TILE_SKY_BUFFER
+inline constexpr GLuint kTileGeometryBuffer = 1; // TILE_GEOMETRY_BUFFER
+inline constexpr GLuint kTileListBuffer = 0;     // TILE_LIST_BUFFER
+
 // Debug views.
 inline constexpr GLuint kDebugHdr = 7; // DEBUG_HDR_UNIT
 inline constexpr GLuint kDebugSky = 8; // DEBUG_SKY_UNIT

@@ -12,7 +12,8 @@
 //   StorageWrite                 StorageRead, StorageWrite                  SHADER_IMAGE_ACCESS
 //   StorageWrite                 ColorAttachment, DepthAttachment           FRAMEBUFFER
 //   SsboWrite                    SsboRead, SsboWrite, VertexPull            SHADER_STORAGE
-//   SsboWrite                    IndirectArgs                               COMMAND
+//   SsboWrite                    IndirectArgs                               COMMAND (Draw*Indirect and
+//                                                                           DispatchComputeIndirect alike)
 //   SsboWrite                    Uniform                                    UNIFORM
 //   StorageWrite                 TransferRead, TransferWrite                TEXTURE_UPDATE | FRAMEBUFFER
 //                                                                           | TEXTURE_FETCH (**)

@@ -151,3 +151,62 @@ TEST(BindCheck, OffChecksNothing) {
             "");
   EXPECT_NO_GL_ERRORS();
 }
+
+// The tile lists' readers (src/passes/tile_classify.h) bind a graph buffer as the dispatch-indirect
+// buffer: glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER) of an undeclared one fails the pass like any bind,
+// and passes once the reader declares it IndirectArgs.
+static std::string bindDispatchIndirect(bool declared) {
+  GlBackend backend(false);
+  GraphRuntime runtime(backend, RuntimeOptions{TimingMode::Off});
+  runtime.setBindGuard(true);
+  RenderGraph g(runtime);
+  struct Args {
+    BufferHandle args;
+  };
+  const Args& made = g.addPass<Args>(
+      "Producer",
+      [&](PassBuilder& b, Args& d) {
+        d.args = b.write(b.create("args", BufferDesc{16}), Usage::TransferWrite);
+      },
+      [](const Args& d, PassResources& res) {
+        glClearNamedBufferData(res.buffer(d.args), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+      });
+  const BufferHandle args = made.args;
+  GLuint id = 0; // resolved after compile (pool assignment)
+  g.addPass<Args>(
+      "Dispatcher",
+      [&](PassBuilder& b, Args&) {
+        if (declared)
+          b.read(args, Usage::IndirectArgs);
+        b.sideEffect();
+      },
+      [&](const Args&, PassResources&) {
+        glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, id);
+        glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+      });
+  g.addPass<Args>( // keeps the buffer alive while Dispatcher runs
+      "Keeper",
+      [&](PassBuilder& b, Args&) {
+        b.read(args, Usage::IndirectArgs);
+        b.sideEffect();
+      },
+      [](const Args&, PassResources&) {});
+  g.compile();
+  id = g.physicalId(args);
+  try {
+    g.execute();
+  } catch (const RenderGraphError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(BindCheck, UndeclaredDispatchIndirectBufferFailsThePass) {
+  REQUIRE_GL();
+  const std::string error = bindDispatchIndirect(false);
+  EXPECT_NE(error.find("Dispatcher"), std::string::npos) << error;
+  EXPECT_NE(error.find("buffer 'args'"), std::string::npos) << error;
+  EXPECT_NE(error.find("glBindBuffer"), std::string::npos) << error;
+  EXPECT_EQ(bindDispatchIndirect(true), "");
+  EXPECT_NO_GL_ERRORS();
+}
