@@ -46,10 +46,12 @@
 
 // Tile lists (tiles/*.glsl, src/passes/tile_classify.h): TileClassify writes the sky and geometry
 // lists; the sky and the deferred lighting each read their own list (and dispatch over it) at
-// TILE_LIST_BUFFER.
+// TILE_LIST_BUFFER. Clouds.tiles (tiles/classify_overlay.comp.glsl) writes the cloud list at
+// TILE_CLOUD_BUFFER, which the cloud composite reads at TILE_LIST_BUFFER.
 #define TILE_SKY_BUFFER 0
 #define TILE_GEOMETRY_BUFFER 1
 #define TILE_LIST_BUFFER 0
+#define TILE_CLOUD_BUFFER 2
 
 // Debug views (debug/debug_view.comp.glsl).
 #define DEBUG_HDR_UNIT 7

@@ -9,7 +9,9 @@
 #include "render_graph/gl_backend.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace terranaut::passes {
 
@@ -42,16 +44,20 @@ void addNoisePass(rg::RenderGraph& g, const char* name, const gl::Program& prog,
 } // namespace
 
 PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere,
-                           CloudSettings settings)
+                           CloudSettings settings, bool tiledComposite)
     : settings_(settings), atmosphere_(atmosphere),
       marchProg_(
           gl::Program::compute(loader, "clouds/march.comp.glsl",
                                {"LIGHT_TAPS " + std::to_string(std::max(1, settings.quality.lightTaps))})),
-      compositeProg_(gl::Program::compute(loader, "clouds/composite.comp.glsl")),
+      compositeProg_(gl::Program::compute(loader, "clouds/composite.comp.glsl",
+                                          tiledComposite ? std::vector<std::string>{"TILE_LIST"}
+                                                         : std::vector<std::string>{})),
       shadowProg_(gl::Program::compute(loader, "clouds/shadow_map.comp.glsl")),
       baseNoise_(noiseCube(settings.quality.baseNoiseSize, "clouds.baseNoise")),
       detailNoise_(noiseCube(settings.quality.detailNoiseSize, "clouds.detailNoise")),
       ubo_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "clouds.params"}) {
+  if (tiledComposite)
+    overlayTiles_.emplace(loader);
   gl::ScopedDebugGroup group("Clouds.noise");
   const gl::Program base = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl");
   const gl::Program detail = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl", {"DETAIL"});
@@ -125,6 +131,8 @@ void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size) 
 }
 
 void PlanetClouds::dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const {
+  if (overlayTiles_)
+    throw std::logic_error("PlanetClouds::dispatchComposite: built with tiledComposite (needs a tile list)");
   glBindBufferBase(GL_UNIFORM_BUFFER, slots::kCloudBlock, ubo_.id());
   glBindTextureUnit(slots::kDepth, depth);
   glBindTextureUnit(slots::kCloudOverlay, overlay);
@@ -243,18 +251,34 @@ rg::TextureHandle PlanetClouds::addComposite(rg::RenderGraph& g, rg::TextureHand
                                              rg::TextureHandle depthIn, const CloudOverlayData& overlay) {
   const rg::BufferHandle params = overlay.params;
 
+  const rg::TextureDesc& hdrDesc = g.desc(hdr);
+  const rg::BufferHandle tiles =
+      overlayTiles_ ? overlayTiles_->add(g, overlay.overlay, params, {hdrDesc.width, hdrDesc.height})
+                    : rg::BufferHandle{};
   struct CompositeData {
     rg::TextureHandle hdr, depth, overlay;
+    rg::BufferHandle params, tiles;
   };
   const auto& c = g.addPass<CompositeData>(
       "Clouds.composite",
       [&](rg::PassBuilder& b, CompositeData& d) {
-        b.read(params, rg::Usage::Uniform);
+        d.params = b.read(params, rg::Usage::Uniform);
         d.overlay = b.read(overlay.overlay, rg::Usage::Sampled);
         d.depth = b.read(depthIn, rg::Usage::Sampled);
+        if (tiles.valid())
+          d.tiles = readTileList(b, tiles);
         d.hdr = b.write(hdr, rg::Usage::StorageWrite); // read-modify-write of the same image
       },
       [this](const CompositeData& d, rg::PassResources& res) {
+        if (d.tiles.valid()) { // only the tiles Clouds.tiles found cloud in; bound as dispatchComposite binds
+          gl::ScopedBindings bind;
+          bind.uniformBuffer(slots::kCloudBlock, res.buffer(d.params))
+              .texture(slots::kDepth, res.texture(d.depth))
+              .texture(slots::kCloudOverlay, res.texture(d.overlay))
+              .image(slots::kOutImage, res.texture(d.hdr), GL_READ_WRITE, GL_RGBA16F);
+          dispatchOverTiles(bind, compositeProg_, res.buffer(d.tiles));
+          return;
+        }
         const auto& hd = res.desc(d.hdr);
         dispatchComposite(res.texture(d.hdr), res.texture(d.depth), res.texture(d.overlay),
                           {hd.width, hd.height});

@@ -14,6 +14,7 @@
 #include "passes/clouds_shell.h"
 #include "passes/frame_inputs.h"
 #include "passes/render_data.h"
+#include "passes/tile_classify.h"
 #include "planet/world_layout.h"
 #include "render_graph/render_graph.h"
 
@@ -72,7 +73,10 @@ class PlanetClouds {
 public:
   // The atmosphere lights the clouds (transmittance LUT) and hazes them (sky-view LUT); it must
   // outlive this object.
-  PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere, CloudSettings settings = {});
+  // tiledComposite: addComposite classifies the overlay's tiles (Clouds.tiles, src/passes/tile_classify.h)
+  // and Clouds.composite dispatches over the tiles with cloud only; dispatchComposite is then refused.
+  PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atmosphere, CloudSettings settings = {},
+               bool tiledComposite = false);
 
   // Before the lighting: Clouds.shadowMap, returning the map and parameter block the deferred
   // lighting samples. Nothing (nullopt) when in.clouds is false or quality.shadowMapSize is 0.
@@ -127,7 +131,8 @@ private:
 
   CloudSettings settings_;
   const Atmosphere& atmosphere_;
-  gl::Program marchProg_, compositeProg_, shadowProg_;
+  gl::Program marchProg_, compositeProg_, shadowProg_;  // compositeProg_ has TILE_LIST with overlayTiles_
+  std::optional<OverlayTileClassifyPass> overlayTiles_; // with tiledComposite
   gl::Texture baseNoise_, detailNoise_;
   gl::Buffer ubo_;
   CloudUniforms uniforms_{};

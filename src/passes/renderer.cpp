@@ -89,7 +89,7 @@ Renderer::Renderer(const gl::ShaderLoader& loader, glm::ivec2 size, RendererOpti
     if (!atmosphere_)
       throw std::invalid_argument("Renderer: the clouds feature needs the sky feature");
     progress(0.7f, "Growing clouds");
-    clouds_ = std::make_unique<PlanetClouds>(loader, *atmosphere_, options.clouds);
+    clouds_ = std::make_unique<PlanetClouds>(loader, *atmosphere_, options.clouds, tiledShading(options));
   }
   if (f.gtao)
     gtao_ = std::make_unique<Gtao>(loader, options.gtao);

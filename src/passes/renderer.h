@@ -61,7 +61,8 @@ struct RendererOptions {
   // feature with atmosphereQuality.aerialLut (the aerial perspective folded into the lighting).
   bool mergedShading = false;
   // The Sky and DeferredLighting passes dispatch only over the 8x8 tiles TileClassify found sky or
-  // geometry in (src/passes/tile_classify.h; with the sky feature, not with mergedShading). The image is
+  // geometry in, Clouds.composite over those Clouds.tiles found cloud in (src/passes/tile_classify.h;
+  // with the sky feature, not with mergedShading). The image is
   // byte-equal either way (tests/passes/tile_classify_test.cpp); off only to compare.
   bool tileClassify = true;
   FrameFeatures features;

@@ -45,6 +45,7 @@ inline constexpr GLuint kShadingLitImage = 1;          // SHADING_LIT_IMAGE
 inline constexpr GLuint kTileSkyBuffer = 0;      // TILE_SKY_BUFFER
 inline constexpr GLuint kTileGeometryBuffer = 1; // TILE_GEOMETRY_BUFFER
 inline constexpr GLuint kTileListBuffer = 0;     // TILE_LIST_BUFFER
+inline constexpr GLuint kTileCloudBuffer = 2;    // TILE_CLOUD_BUFFER
 
 // Debug views.
 inline constexpr GLuint kDebugHdr = 7; // DEBUG_HDR_UNIT

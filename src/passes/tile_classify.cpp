@@ -14,6 +14,16 @@ bool rowMajorLess(glm::ivec2 a, glm::ivec2 b) {
   return a.y != b.y ? a.y < b.y : a.x < b.x;
 }
 constexpr TileListHeader kEmptyList{}; // {0, 1, 1, 0}: the atomics count groupsX up from 0
+
+// A list the pass resets (a buffer update) and then counts up by atomics.
+rg::BufferHandle createTileList(rg::PassBuilder& b, const char* name, glm::ivec2 size) {
+  return b.write(b.write(b.create(name, rg::BufferDesc{tileListBytes(size)}), rg::Usage::TransferWrite),
+                 rg::Usage::SsboWrite);
+}
+void resetTileList(GLuint list) {
+  glClearNamedBufferSubData(list, GL_RGBA32UI, 0, sizeof(TileListHeader), GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+                            &kEmptyList);
+}
 } // namespace
 
 glm::ivec2 tileGrid(glm::ivec2 size) {
@@ -43,6 +53,44 @@ TileClasses classifyTilesReference(const std::vector<float>& depth, int width, i
         out.sky.emplace_back(tx, ty);
       if (geometry)
         out.geometry.emplace_back(tx, ty);
+    }
+  return out; // row-major loops: already sorted
+}
+
+std::vector<glm::ivec2> classifyOverlayTilesReference(const std::vector<glm::vec4>& overlay, glm::ivec2 osize,
+                                                      glm::ivec2 size, int stride) {
+  if (static_cast<std::size_t>(std::max(osize.x, 0)) * static_cast<std::size_t>(std::max(osize.y, 0)) !=
+          overlay.size() ||
+      overlay.empty())
+    throw std::invalid_argument("classifyOverlayTilesReference: overlay size does not match osize");
+  const auto nonZero = [&](glm::ivec2 t) {
+    const glm::vec4 v = overlay[static_cast<std::size_t>(t.y) * osize.x + t.x];
+    return !(v.x == 0.0f && v.y == 0.0f && v.z == 0.0f && v.w == 0.0f);
+  };
+  // The texels cloudOverlayAt (clouds/overlay_sample.glsl) reads for pixel p, as it computes them.
+  const auto pixelReadsCloud = [&](glm::ivec2 p) {
+    if (stride <= 1)
+      return nonZero(glm::min(p, osize - 1));
+    const glm::ivec2 base = p / stride;
+    const glm::vec2 f = glm::vec2(p - base * stride) / static_cast<float>(stride);
+    for (int i = 0; i < 4; ++i) {
+      const glm::ivec2 o(i & 1, i >> 1);
+      const float bil = (o.x == 1 ? f.x : 1.0f - f.x) * (o.y == 1 ? f.y : 1.0f - f.y);
+      if (bil > 0.0f && nonZero(glm::min(base + o, osize - 1)))
+        return true;
+    }
+    return false;
+  };
+  std::vector<glm::ivec2> out;
+  const glm::ivec2 grid = tileGrid(size);
+  for (int ty = 0; ty < grid.y; ++ty)
+    for (int tx = 0; tx < grid.x; ++tx) {
+      bool cloud = false;
+      for (int y = ty * kTileSize; y < std::min((ty + 1) * kTileSize, size.y) && !cloud; ++y)
+        for (int x = tx * kTileSize; x < std::min((tx + 1) * kTileSize, size.x) && !cloud; ++x)
+          cloud = pixelReadsCloud({x, y});
+      if (cloud)
+        out.emplace_back(tx, ty);
     }
   return out; // row-major loops: already sorted
 }
@@ -83,22 +131,17 @@ TileListData TileClassifyPass::add(rg::RenderGraph& graph, rg::TextureHandle dep
   };
   const rg::TextureDesc& dd = graph.desc(depth);
   const glm::ivec2 size(dd.width, dd.height);
-  const rg::BufferDesc list{tileListBytes(size)};
   const Data& d = graph.addPass<Data>(
       "TileClassify",
       [&](rg::PassBuilder& b, Data& data) {
         data.depth = b.read(depth, rg::Usage::Sampled);
-        // The commands are reset by a buffer update, then counted up by atomics in the same pass.
-        data.sky =
-            b.write(b.write(b.create("tiles.sky", list), rg::Usage::TransferWrite), rg::Usage::SsboWrite);
-        data.geometry = b.write(b.write(b.create("tiles.geometry", list), rg::Usage::TransferWrite),
-                                rg::Usage::SsboWrite);
+        data.sky = createTileList(b, "tiles.sky", size);
+        data.geometry = createTileList(b, "tiles.geometry", size);
       },
       [this, size](const Data& data, rg::PassResources& res) {
         const GLuint sky = res.buffer(data.sky), geometry = res.buffer(data.geometry);
         for (GLuint buf : {sky, geometry})
-          glClearNamedBufferSubData(buf, GL_RGBA32UI, 0, sizeof(TileListHeader), GL_RGBA_INTEGER,
-                                    GL_UNSIGNED_INT, &kEmptyList);
+          resetTileList(buf);
         program_.use();
         gl::ScopedBindings bind;
         bind.texture(slots::kDepth, res.texture(data.depth))
@@ -108,6 +151,37 @@ TileListData TileClassifyPass::add(rg::RenderGraph& graph, rg::TextureHandle dep
         program_.dispatchCovering(grid.x, grid.y); // one invocation per tile
       });
   return {d.sky, d.geometry};
+}
+
+OverlayTileClassifyPass::OverlayTileClassifyPass(const gl::ShaderLoader& loader)
+    : program_(gl::Program::compute(loader, "tiles/classify_overlay.comp.glsl")) {}
+
+rg::BufferHandle OverlayTileClassifyPass::add(rg::RenderGraph& graph, rg::TextureHandle overlay,
+                                              rg::BufferHandle params, glm::ivec2 size) const {
+  struct Data {
+    rg::TextureHandle overlay;
+    rg::BufferHandle params, cloud;
+  };
+  const Data& d = graph.addPass<Data>(
+      "Clouds.tiles",
+      [&](rg::PassBuilder& b, Data& data) {
+        data.overlay = b.read(overlay, rg::Usage::Sampled);
+        data.params = b.read(params, rg::Usage::Uniform);
+        data.cloud = createTileList(b, "tiles.cloud", size);
+      },
+      [this, size](const Data& data, rg::PassResources& res) {
+        const GLuint cloud = res.buffer(data.cloud);
+        resetTileList(cloud);
+        program_.use();
+        glProgramUniform2i(program_.id(), program_.uniform("uSize"), size.x, size.y);
+        gl::ScopedBindings bind;
+        bind.texture(slots::kCloudOverlay, res.texture(data.overlay))
+            .uniformBuffer(slots::kCloudBlock, res.buffer(data.params))
+            .storageBuffer(slots::kTileCloudBuffer, cloud);
+        const glm::ivec2 grid = tileGrid(size);
+        program_.dispatchCovering(grid.x, grid.y); // one invocation per tile
+      });
+  return d.cloud;
 }
 
 } // namespace terranaut::passes

@@ -5,6 +5,9 @@
 // runs every branch for every lane, and only work that is not dispatched is saved. The lists are
 // graph buffers: the readers declare them IndirectArgs + SsboRead and the graph derives the barriers.
 // classifyTilesReference is the CPU reference (tests/passes/tile_classify_test.cpp).
+// OverlayTileClassifyPass ("Clouds.tiles") makes a third list, the tiles the cloud overlay may cover,
+// which Clouds.composite dispatches over (src/passes/clouds.cpp); classifyOverlayTilesReference is its
+// CPU reference (tests/passes/overlay_tiles_test.cpp).
 #pragma once
 #include "gl/bindings.h"
 #include "gl/program.h"
@@ -47,6 +50,13 @@ TileClasses classifyTilesReference(const std::vector<float>& depth, int width, i
 // A read-back list (header + tiles) as tile coordinates, sorted by (y, x) (the GPU's order varies).
 std::vector<glm::ivec2> decodeTileList(const std::vector<std::uint32_t>& words);
 
+// CPU reference of glsl/tiles/classify_overlay.comp.glsl: the tiles of a size-pixel target holding a
+// pixel whose cloud sample (cloudOverlayAt, glsl/clouds/overlay_sample.glsl, at this stride: the
+// texels it gives a bilinear weight > 0) reads an overlay texel that is not exactly zero (NaN is not
+// zero). overlay: osize texels, row-major. Sorted by (y, x).
+std::vector<glm::ivec2> classifyOverlayTilesReference(const std::vector<glm::vec4>& overlay, glm::ivec2 osize,
+                                                      glm::ivec2 size, int stride);
+
 // Declares a read of a list by a pass that dispatches over it (IndirectArgs) and reads its tiles (SsboRead).
 rg::BufferHandle readTileList(rg::PassBuilder& b, rg::BufferHandle list);
 // With the reading program in use: binds the list at TILE_LIST_BUFFER and as the dispatch-indirect
@@ -58,6 +68,18 @@ public:
   explicit TileClassifyPass(const gl::ShaderLoader& loader);
   // "TileClassify": resets both lists' commands to {0, 1, 1} and classifies depth's tiles.
   TileListData add(rg::RenderGraph& graph, rg::TextureHandle depth) const;
+
+private:
+  gl::Program program_;
+};
+
+class OverlayTileClassifyPass {
+public:
+  explicit OverlayTileClassifyPass(const gl::ShaderLoader& loader);
+  // "Clouds.tiles": the list of size's tiles that may have cloud (classifyOverlayTilesReference), from
+  // overlay (Clouds.march's) and the cloud block params (cSteps.z: the overlay stride).
+  rg::BufferHandle add(rg::RenderGraph& graph, rg::TextureHandle overlay, rg::BufferHandle params,
+                       glm::ivec2 size) const;
 
 private:
   gl::Program program_;

@@ -56,6 +56,7 @@ TEST(Slots, GlslDefinesMatchTheCppMirror) {
       {"TILE_SKY_BUFFER", slots::kTileSkyBuffer},
       {"TILE_GEOMETRY_BUFFER", slots::kTileGeometryBuffer},
       {"TILE_LIST_BUFFER", slots::kTileListBuffer},
+      {"TILE_CLOUD_BUFFER", slots::kTileCloudBuffer},
       {"LIGHTING_PREFILTERED_UNIT", slots::kPrefiltered},
       {"LIGHTING_BRDF_LUT_UNIT", slots::kBrdfLut},
       {"CLOUD_SHADOW_UNIT", slots::kCloudShadow},

@@ -1,7 +1,8 @@
 // TileClassify (src/passes/tile_classify.h): the GPU kernel's sky and geometry tile lists equal the CPU
 // reference as sets (atomic appends come in any order) on all-sky, all-geometry, mixed and odd-sized
-// depth images; and the frame with the Sky and DeferredLighting passes dispatched over the lists is
-// byte-equal to the whole-target dispatches at the low and high presets' set-ups.
+// depth images; and the frame with the Sky and DeferredLighting passes dispatched over the lists (and
+// Clouds.composite over Clouds.tiles' list, tests/passes/overlay_tiles_test.cpp) is byte-equal to the
+// whole-target dispatches at the low and high presets' set-ups.
 #include "lighting_scene.h"
 
 #include "app/image_diff.h"
@@ -186,8 +187,12 @@ TEST_P(TileClassifyFrame, IsByteEqualToTheWholeTargetDispatches) {
   EXPECT_LT(at("TileClassify"), at("Sky"));
   EXPECT_LT(at("Sky"), at("DeferredLighting"));
   EXPECT_LT(at("DeferredLighting"), static_cast<std::ptrdiff_t>(passes.size()));
+  EXPECT_LT(at("Clouds.march"), at("Clouds.tiles")); // the cloud composite over its own list
+  EXPECT_LT(at("Clouds.tiles"), at("Clouds.composite"));
+  EXPECT_LT(at("Clouds.composite"), static_cast<std::ptrdiff_t>(passes.size()));
   const auto wholePasses = whole.renderer.lastExecutionOrder();
   EXPECT_EQ(std::find(wholePasses.begin(), wholePasses.end(), "TileClassify"), wholePasses.end());
+  EXPECT_EQ(std::find(wholePasses.begin(), wholePasses.end(), "Clouds.tiles"), wholePasses.end());
   EXPECT_NO_GL_ERRORS();
 }
 
