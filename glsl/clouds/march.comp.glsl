@@ -6,6 +6,9 @@
 // Sun light at each sample comes through the atmosphere's transmittance LUT (reddened where it
 // grazes); the cloud is then seen through the air between it and the camera (aerial perspective from
 // the same LUTs), so distant clouds melt into the horizon sky instead of standing as a grey wall.
+// TEMPORAL (quality low): invocation i marches texel i * tLattice.z + tLattice.xy (one of each 2x2
+// block, clouds/temporal.glsl) and also stores the texel's cloud and scene distances for next frame's
+// Clouds.reproject.
 #include "lib/gbuffer.glsl"
 #include "lib/slots.glsl"
 #include "lib/noise.glsl"
@@ -18,6 +21,10 @@
 #endif
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = OUT_IMAGE, rgba16f) uniform writeonly image2D uOverlay;
+#ifdef TEMPORAL
+#include "clouds/temporal.glsl"
+layout(binding = CLOUD_AUX_IMAGE, rg32f) uniform writeonly image2D uAux; // cloud, scene distance
+#endif
 
 float hg(float c, float g) {
   float d = 1.0 + g * g - 2.0 * g * c;
@@ -65,7 +72,11 @@ void airToPoint(vec3 cam, vec3 dir, vec3 p, out vec3 tAir, out vec3 inScatterSha
 }
 
 void main() {
+#ifdef TEMPORAL
+  ivec2 o = ivec2(gl_GlobalInvocationID.xy) * tLattice.z + tLattice.xy;
+#else
   ivec2 o = ivec2(gl_GlobalInvocationID.xy);
+#endif
   if (any(greaterThanEqual(o, imageSize(uOverlay)))) return;
   ivec2 fullSize = textureSize(uDepth, 0);
   ivec2 full = min(o * cSteps.z, fullSize - 1);
@@ -88,6 +99,9 @@ void main() {
   range.y = min(range.y, tEnd);
   if (range.y <= range.x) {
     imageStore(uOverlay, o, vec4(0.0));
+#ifdef TEMPORAL
+    imageStore(uAux, o, vec4(0.0, min(tEnd, kCloudSkyDistance), 0.0, 0.0));
+#endif
     return;
   }
   float span = range.y - range.x;
@@ -136,4 +150,9 @@ void main() {
     radiance = radiance * tAir + alpha * sky * share;
   }
   imageStore(uOverlay, o, vec4(radiance, alpha));
+#ifdef TEMPORAL
+  // Where the cloud is (or, clear, the middle of the shell span): what next frame reprojects.
+  float cloudT = weightSum > 0.0 ? depthSum / weightSum : 0.5 * (range.x + range.y);
+  imageStore(uAux, o, vec4(cloudT, min(tEnd, kCloudSkyDistance), 0.0, 0.0));
+#endif
 }

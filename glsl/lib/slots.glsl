@@ -60,6 +60,10 @@
 #define CLOUD_BASE_NOISE_UNIT 11
 #define CLOUD_DETAIL_NOISE_UNIT 12
 #define CLOUD_OVERLAY_UNIT 13
+// The temporal march (clouds/temporal.glsl): last frame's overlay and distances, this frame's distances.
+#define CLOUD_HISTORY_UNIT 14
+#define CLOUD_HISTORY_AUX_UNIT 15
+#define CLOUD_AUX_IMAGE 1
 #define CLOUD_PROBE_BUFFER 0        // shell_probe.comp.glsl (tests/passes/clouds_shell_test.cpp)
 #define CLOUD_PROBE_RESULT_BUFFER 1
 

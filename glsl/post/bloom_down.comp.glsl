@@ -2,6 +2,9 @@
 // Bloom downsample (Jimenez, CoD:AW 2014): 13 bilinear taps as five overlapping 2x2 boxes (weights
 // 0.5 centre, 0.125 corners). The first mip weights each box by 1/(1+luma) (partial Karis average)
 // so single-pixel fireflies cannot flicker into the whole chain.
+// BOX4 (quality low, the chain starting at 1/4 res): a 4x4 box of the source instead, four bilinear
+// taps at the centres of its 2x2 quadrants, Karis-weighted like the boxes above. CPU reference:
+// tests/passes/bloom_test.cpp (Bloom.QuarterStartFirstLevelIsAKarisWeighted4x4Box).
 #include "lib/slots.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = BLOOM_SOURCE_UNIT) uniform sampler2D uSrc; // mip-nearest, bilinear, clamp
@@ -21,6 +24,19 @@ void main() {
   if (any(greaterThanEqual(q, size))) return;
   vec2 uv = (vec2(q) + 0.5) / vec2(size);
   vec2 texel = 1.0 / vec2(textureSize(uSrc, int(uSrcLod)));
+#ifdef BOX4
+  // The output texel covers source texels 4q .. 4q+3 (exactly, when the source is 4x the output).
+  vec3 quads[4] = vec3[4](tap(uv, texel, vec2(-1, -1)), tap(uv, texel, vec2(1, -1)), tap(uv, texel, vec2(-1, 1)),
+                          tap(uv, texel, vec2(1, 1)));
+  vec3 sum = vec3(0.0);
+  float wsum = 0.0;
+  for (int n = 0; n < 4; ++n) {
+    float w = uKaris != 0 ? 1.0 / (1.0 + luma(quads[n])) : 1.0;
+    sum += quads[n] * w;
+    wsum += w;
+  }
+  imageStore(uOut, q, vec4(sum / wsum, 1.0));
+#else
   vec3 a = tap(uv, texel, vec2(-2, 2)), b = tap(uv, texel, vec2(0, 2)), c = tap(uv, texel, vec2(2, 2));
   vec3 d = tap(uv, texel, vec2(-1, 1)), e = tap(uv, texel, vec2(1, 1));
   vec3 f = tap(uv, texel, vec2(-2, 0)), g = tap(uv, texel, vec2(0, 0)), h = tap(uv, texel, vec2(2, 0));
@@ -37,4 +53,5 @@ void main() {
     wsum += w;
   }
   imageStore(uOut, q, vec4(sum / wsum, 1.0));
+#endif
 }

@@ -12,8 +12,8 @@
 namespace terranaut::passes {
 
 namespace {
-glm::ivec2 levelSize(glm::ivec2 half, int level) {
-  return glm::max(half >> level, glm::ivec2(1));
+glm::ivec2 levelSize(glm::ivec2 first, int level) {
+  return glm::max(first >> level, glm::ivec2(1));
 }
 // Level 0 keeps the chain's plain name ("Bloom.downsample", "Bloom.upsample"); level n adds ".mipN".
 std::string levelPassName(const char* chain, int level) {
@@ -24,21 +24,22 @@ std::string levelPassName(const char* chain, int level) {
 
 Bloom::Bloom(const gl::ShaderLoader& loader, BloomSettings settings)
     : settings_(settings), down_(gl::Program::compute(loader, "post/bloom_down.comp.glsl")),
+      down4_(gl::Program::compute(loader, "post/bloom_down.comp.glsl", {"BOX4"})),
       up_(gl::Program::compute(loader, "post/bloom_up.comp.glsl")),
       mix_(gl::Program::compute(loader, "post/bloom_mix.comp.glsl")),
       sampler_({GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR, GL_CLAMP_TO_EDGE}, "bloom.sampler") {}
 
-int Bloom::levelCount(glm::ivec2 size, int maxLevels) {
+int Bloom::levelCount(glm::ivec2 size, int maxLevels, int startShift) {
   int n = 0;
-  for (glm::ivec2 s = size / 2; n < maxLevels && std::min(s.x, s.y) >= 2; s /= 2)
+  for (glm::ivec2 s = size >> startShift; n < maxLevels && std::min(s.x, s.y) >= 2; s /= 2)
     ++n;
   return std::max(n, 1);
 }
 
 BloomData Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
   const glm::ivec2 size{graph.desc(hdr).width, graph.desc(hdr).height};
-  const int levels = levelCount(size, settings_.maxLevels);
-  const glm::ivec2 half = glm::max(size / 2, glm::ivec2(1));
+  const int levels = levelCount(size, settings_.maxLevels, settings_.startShift());
+  const glm::ivec2 half = glm::max(size >> settings_.startShift(), glm::ivec2(1)); // the first level
   const BloomSettings s = settings_;
   // One block per level: the per-level LODs never change, so steady frames upload nothing.
   while (static_cast<int>(downParams_.size()) < levels)
@@ -65,13 +66,14 @@ BloomData Bloom::add(rg::RenderGraph& graph, rg::TextureHandle hdr) {
           p.srcLod = level == 0 ? 0.0f : static_cast<float>(level - 1);
           p.karis = level == 0 && s.karis ? 1 : 0;
           downParams_[static_cast<std::size_t>(level)].update(p);
-          down_.use();
+          const gl::Program& prog = level == 0 && s.quarterStart ? down4_ : down_;
+          prog.use();
           gl::ScopedBindings bind;
           bind.texture(slots::kBloomSource, res.texture(d.src), sampler_.id());
           bind.uniformBuffer(slots::kPassBlock, downParams_[static_cast<std::size_t>(level)].id());
           bind.image(slots::kOutImage, res.texture(d.down), GL_WRITE_ONLY, GL_RGBA16F, level);
           const glm::ivec2 ls = levelSize(half, level);
-          down_.dispatchCovering(ls.x, ls.y);
+          prog.dispatchCovering(ls.x, ls.y);
         });
     down = dn.down;
   }

@@ -52,6 +52,12 @@ PlanetClouds::PlanetClouds(const gl::ShaderLoader& loader, const Atmosphere& atm
       baseNoise_(noiseCube(settings.quality.baseNoiseSize, "clouds.baseNoise")),
       detailNoise_(noiseCube(settings.quality.detailNoiseSize, "clouds.detailNoise")),
       ubo_(gl::BufferDesc{sizeof(CloudUniforms), GL_DYNAMIC_STORAGE_BIT, nullptr, "clouds.params"}) {
+  if (settings.quality.temporal) {
+    temporalMarchProg_ = gl::Program::compute(
+        loader, "clouds/march.comp.glsl",
+        {"LIGHT_TAPS " + std::to_string(std::max(1, settings.quality.lightTaps)), "TEMPORAL"});
+    reprojectProg_ = gl::Program::compute(loader, "clouds/reproject.comp.glsl");
+  }
   gl::ScopedDebugGroup group("Clouds.noise");
   const gl::Program base = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl");
   const gl::Program detail = gl::Program::compute(loader, "clouds/noise_gen.comp.glsl", {"DETAIL"});
@@ -69,6 +75,8 @@ void PlanetClouds::setSettings(const CloudSettings& s) {
   settings_.quality.lightTaps = built.lightTaps;
   settings_.quality.baseNoiseSize = built.baseNoiseSize;
   settings_.quality.detailNoiseSize = built.detailNoiseSize;
+  settings_.quality.temporal = built.temporal;
+  historyValid_ = false;    // the history was marched with the old settings
   shadowGate_.invalidate(); // coverage, extinction, tiles... all shape the map
 }
 
@@ -122,6 +130,37 @@ void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size, 
 
 void PlanetClouds::dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 size) const {
   dispatchMarch(overlay, depth, size, atmosphere_.skyViewLut());
+}
+
+void PlanetClouds::dispatchTemporalMarch(GLuint overlay, GLuint aux, GLuint depth, glm::ivec2 size,
+                                         GLuint skyView, const CloudTemporalParams& lattice) {
+  atmosphere_.bindShared(skyView, 0);
+  bindCommon();
+  glBindTextureUnit(slots::kDepth, depth);
+  temporalParams_.update(lattice);
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kPassBlock, temporalParams_.id());
+  temporalMarchProg_.use();
+  glBindImageTexture(slots::kOutImage, overlay, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(slots::kCloudAuxImage, aux, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+  // Only the lattice's texels: llvmpipe pays for masked lanes, so the other three are not dispatched.
+  const int stride = lattice.lattice.z;
+  temporalMarchProg_.dispatchCovering(stride == 1 ? size.x : cloudLatticeCount(size.x, lattice.lattice.x),
+                                      stride == 1 ? size.y : cloudLatticeCount(size.y, lattice.lattice.y));
+}
+
+void PlanetClouds::dispatchReproject(GLuint overlay, GLuint aux, GLuint history, GLuint historyAux,
+                                     GLuint depth, glm::ivec2 size, const CloudTemporalParams& lattice) {
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kCloudBlock, ubo_.id());
+  glBindTextureUnit(slots::kDepth, depth);
+  glBindTextureUnit(slots::kCloudHistory, history);
+  glBindTextureUnit(slots::kCloudHistoryAux, historyAux);
+  temporalParams_.update(lattice);
+  glBindBufferBase(GL_UNIFORM_BUFFER, slots::kPassBlock, temporalParams_.id());
+  reprojectProg_.use();
+  glBindImageTexture(slots::kOutImage, overlay, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+  glBindImageTexture(slots::kCloudAuxImage, aux, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RG32F);
+  // One invocation per 2x2 block and unmarched texel (z = 0..2).
+  reprojectProg_.dispatchCovering((size.x + 1) / 2, (size.y + 1) / 2, 3);
 }
 
 void PlanetClouds::dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const {
@@ -198,8 +237,10 @@ rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, r
 std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::TextureHandle depthIn,
                                                        const AtmosphereLutData* skyLuts,
                                                        const FrameInputs& in, glm::ivec2 renderSize) {
-  if (!in.clouds)
+  if (!in.clouds) {
+    historyValid_ = false; // re-enabling must not reproject a stale overlay
     return std::nullopt;
+  }
   frameUniforms(in);
   AtmosphereLutData luts;
   if (skyLuts) {
@@ -214,6 +255,9 @@ std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::T
   const auto detail = g.importTexture("clouds.detailNoise", detailNoise_.desc(), detailNoise_.id());
   const auto params = importParams(g);
   const glm::ivec2 os = overlaySize(renderSize);
+
+  if (settings_.quality.temporal)
+    return addTemporalMarch(g, depthIn, luts, base, detail, params, in, os);
 
   struct MarchData {
     rg::TextureHandle overlay, depth, skyView;
@@ -237,6 +281,78 @@ std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::T
                       res.texture(d.skyView));
       });
   return CloudOverlayData{m.overlay, params};
+}
+
+// The temporal march: this frame's lattice texels marched into the persistent overlay (and their
+// distances), the rest reprojected from last frame's pair; a frame without usable history (the first,
+// after a resize or --noclouds) marches every texel.
+std::optional<CloudOverlayData>
+PlanetClouds::addTemporalMarch(rg::RenderGraph& g, rg::TextureHandle depthIn, const AtmosphereLutData& luts,
+                               rg::TextureHandle base, rg::TextureHandle detail, rg::BufferHandle params,
+                               const FrameInputs& in, glm::ivec2 os) {
+  if (overlays_[0].desc().width != os.x || overlays_[0].desc().height != os.y) {
+    for (int i = 0; i < 2; ++i) {
+      overlays_[i] = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, os.x, os.y, 1, 1}, "clouds.overlay");
+      aux_[i] = gl::Texture({GL_TEXTURE_2D, GL_RG32F, os.x, os.y, 1, 1}, "clouds.overlayDistance");
+    }
+    historyValid_ = false;
+  }
+  const bool reproject = historyValid_;
+  CloudTemporalParams lattice;
+  if (reproject)
+    lattice.lattice = glm::ivec4(cloudMarchPhase(in.frame), 2, 0);
+  const int read = 1 - write_;
+  const auto overlay = g.importTexture("clouds.overlay", overlays_[write_].desc(), overlays_[write_].id());
+  const auto aux = g.importTexture("clouds.overlayDistance", aux_[write_].desc(), aux_[write_].id());
+
+  struct MarchData {
+    rg::TextureHandle overlay, aux, depth, skyView;
+  };
+  const auto& m = g.addPass<MarchData>(
+      "Clouds.march",
+      [&](rg::PassBuilder& b, MarchData& d) {
+        b.read(base, rg::Usage::Sampled);
+        b.read(detail, rg::Usage::Sampled);
+        b.read(params, rg::Usage::Uniform);
+        b.read(luts.transmittance, rg::Usage::Sampled);
+        d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
+        d.depth = b.read(depthIn, rg::Usage::Sampled);
+        d.overlay = b.write(overlay, rg::Usage::StorageWrite);
+        d.aux = b.write(aux, rg::Usage::StorageWrite);
+      },
+      [this, os, lattice](const MarchData& d, rg::PassResources& res) {
+        dispatchTemporalMarch(res.texture(d.overlay), res.texture(d.aux), res.texture(d.depth), os,
+                              res.texture(d.skyView), lattice);
+      });
+  rg::TextureHandle out = m.overlay;
+  if (reproject) {
+    const auto history =
+        g.importTexture("clouds.overlayHistory", overlays_[read].desc(), overlays_[read].id());
+    const auto historyAux =
+        g.importTexture("clouds.overlayDistanceHistory", aux_[read].desc(), aux_[read].id());
+    struct ReprojectData {
+      rg::TextureHandle overlay, aux, history, historyAux, depth;
+    };
+    const auto& r = g.addPass<ReprojectData>(
+        "Clouds.reproject",
+        [&](rg::PassBuilder& b, ReprojectData& d) {
+          b.read(params, rg::Usage::Uniform);
+          d.history = b.read(history, rg::Usage::Sampled);
+          d.historyAux = b.read(historyAux, rg::Usage::Sampled);
+          d.depth = b.read(depthIn, rg::Usage::Sampled);
+          d.overlay = b.write(m.overlay, rg::Usage::StorageWrite); // read-modify-write: fresh texels in
+          d.aux = b.write(m.aux, rg::Usage::StorageWrite);
+        },
+        [this, os, lattice](const ReprojectData& d, rg::PassResources& res) {
+          dispatchReproject(res.texture(d.overlay), res.texture(d.aux), res.texture(d.history),
+                            res.texture(d.historyAux), res.texture(d.depth), os, lattice);
+        });
+    out = r.overlay;
+    ++reprojectedFrames_;
+  }
+  write_ = read;
+  historyValid_ = true;
+  return CloudOverlayData{out, params};
 }
 
 rg::TextureHandle PlanetClouds::addComposite(rg::RenderGraph& g, rg::TextureHandle hdr,

@@ -6,11 +6,13 @@
 // GL objects: create and use on the thread that owns the context.
 #pragma once
 
+#include "gl/bindings.h"
 #include "gl/buffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "passes/cloud_layout.h"
 #include "passes/cloud_shadow_gate.h"
+#include "passes/cloud_temporal.h"
 #include "passes/clouds_shell.h"
 #include "passes/frame_inputs.h"
 #include "passes/render_data.h"
@@ -32,6 +34,10 @@ struct CloudQuality {
   bool halfResolution = true;     // march at ceil(w/2) x ceil(h/2), depth-aware upsample
   bool quarterResolution = false; // overrides halfResolution: ceil(w/4) x ceil(h/4) (quality low)
   int downscale() const { return quarterResolution ? 4 : halfResolution ? 2 : 1; }
+  // March one texel of each 2x2 block of the overlay per frame (a rotating order by frame index) and
+  // reproject the other three from last frame's overlay (Clouds.reproject, src/passes/cloud_temporal.h);
+  // fixed at construction (quality low).
+  bool temporal = false;
   int minSteps = 16; // step count = clamp(span / (thickness * 0.4), minSteps, maxSteps)
   int maxSteps = 64;
   int lightTaps = 2;        // taps of the march toward the sun
@@ -106,6 +112,12 @@ public:
   void updateUniforms(float time, float planetRadius, glm::vec3 towardSun, glm::vec3 shadowSun);
   void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize, GLuint skyView) const;
   void dispatchMarch(GLuint overlay, GLuint depth, glm::ivec2 overlaySize) const; // atmosphere's sky view
+  // The temporal march (settings().quality.temporal): the lattice texels of `lattice` into overlay
+  // and aux (RG32F cloud and scene distances), then the rest reprojected from the history pair.
+  void dispatchTemporalMarch(GLuint overlay, GLuint aux, GLuint depth, glm::ivec2 overlaySize, GLuint skyView,
+                             const CloudTemporalParams& lattice);
+  void dispatchReproject(GLuint overlay, GLuint aux, GLuint history, GLuint historyAux, GLuint depth,
+                         glm::ivec2 overlaySize, const CloudTemporalParams& lattice);
   void dispatchComposite(GLuint hdr, GLuint depth, GLuint overlay, glm::ivec2 size) const;
   void dispatchShadowMap(GLuint map, int size) const;
 
@@ -119,11 +131,19 @@ public:
   GLuint baseNoise() const { return baseNoise_.id(); }
   GLuint detailNoise() const { return detailNoise_.id(); }
   int shadowMapBuilds() const { return shadowGate_.builds(); }
+  // Frames the temporal march reprojected from history (the first frame, a resize and a frame after
+  // --noclouds march every texel).
+  int reprojectedFrames() const { return reprojectedFrames_; }
 
 private:
   void bindCommon() const;
   void frameUniforms(const FrameInputs& in);
   render_graph::BufferHandle importParams(render_graph::RenderGraph& g) const;
+  std::optional<CloudOverlayData>
+  addTemporalMarch(render_graph::RenderGraph& g, render_graph::TextureHandle depth,
+                   const AtmosphereLutData& luts, render_graph::TextureHandle base,
+                   render_graph::TextureHandle detail, render_graph::BufferHandle params,
+                   const FrameInputs& in, glm::ivec2 overlaySize);
 
   CloudSettings settings_;
   const Atmosphere& atmosphere_;
@@ -133,6 +153,13 @@ private:
   CloudUniforms uniforms_{};
   gl::Texture shadowMap_; // persistent: rebuilt only when shadowGate_ says so
   CloudShadowGate shadowGate_;
+  // The temporal march: its programs, and the overlay + distances ping-pong (this frame's, last frame's).
+  gl::Program temporalMarchProg_, reprojectProg_;
+  gl::UniformBlock<CloudTemporalParams> temporalParams_{"clouds.temporalParams"};
+  gl::Texture overlays_[2], aux_[2];
+  int write_ = 0;
+  bool historyValid_ = false;
+  int reprojectedFrames_ = 0;
 };
 
 } // namespace terranaut::passes

@@ -22,11 +22,13 @@ QualitySettings qualitySettings(Quality q) {
     // llvmpipe frame at 640x360 (issue 16 measure), several times the 1 ms low can spare.
     s.gtao = false;
     s.bloom.maxLevels = 3;
+    s.bloom.quarterStart = true; // the chain from 1/4 res: its first level 4 taps at a quarter of the texels
     // A sixteenth of the pixels affords more steps than half res did: 8 steps streaked visibly.
     s.clouds.quarterResolution = true;
     s.clouds.minSteps = 12;
     s.clouds.maxSteps = 24;
     s.clouds.lightTaps = 1;
+    s.clouds.temporal = true;    // a quarter of the overlay marched per frame, the rest reprojected
     s.clouds.shadowMapSize = 64; // soft cloud shadows: 1.2 units per texel is plenty
     s.clouds.shadowSteps = 12;
     s.atmosphere.aerialSteps = 4;  // unused with the LUT
@@ -99,11 +101,12 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
   else
     std::snprintf(buf, sizeof buf, "GTAO: off (white AO)");
   out.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "Clouds: %s res, %d..%d steps, %d light tap%s",
+  std::snprintf(buf, sizeof buf, "Clouds: %s res%s, %d..%d steps, %d light tap%s",
                 s.clouds.downscale() == 4   ? "quarter"
                 : s.clouds.downscale() == 2 ? "half"
                                             : "full",
-                s.clouds.minSteps, s.clouds.maxSteps, s.clouds.lightTaps, s.clouds.lightTaps == 1 ? "" : "s");
+                s.clouds.temporal ? " temporal (1/4 per frame)" : "", s.clouds.minSteps, s.clouds.maxSteps,
+                s.clouds.lightTaps, s.clouds.lightTaps == 1 ? "" : "s");
   out.emplace_back(buf);
   if (s.atmosphere.aerialLut)
     std::snprintf(buf, sizeof buf,
@@ -116,7 +119,8 @@ std::vector<std::string> describeQuality(const QualitySettings& s) {
   std::snprintf(buf, sizeof buf, "IBL bake: %dx%d panorama, %d prefilter samples", s.sky.panoramaWidth,
                 s.sky.panoramaWidth / 2, s.sky.prefilterSamples);
   out.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "Bloom: %d levels", s.bloom.maxLevels);
+  std::snprintf(buf, sizeof buf, "Bloom: %d levels from 1/%d res", s.bloom.maxLevels,
+                1 << s.bloom.startShift());
   out.emplace_back(buf);
   out.emplace_back(s.taa.crossNeighbourhood
                        ? "TAA: on, 5-tap cross clip box (hides the cheaper effects' noise)"

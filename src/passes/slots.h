@@ -56,6 +56,9 @@ inline constexpr GLuint kShBuffer = 0;         // SKY_SH_BUFFER
 inline constexpr GLuint kCloudBaseNoise = 11;        // CLOUD_BASE_NOISE_UNIT
 inline constexpr GLuint kCloudDetailNoise = 12;      // CLOUD_DETAIL_NOISE_UNIT
 inline constexpr GLuint kCloudOverlay = 13;          // CLOUD_OVERLAY_UNIT
+inline constexpr GLuint kCloudHistory = 14;          // CLOUD_HISTORY_UNIT
+inline constexpr GLuint kCloudHistoryAux = 15;       // CLOUD_HISTORY_AUX_UNIT
+inline constexpr GLuint kCloudAuxImage = 1;          // CLOUD_AUX_IMAGE
 inline constexpr GLuint kCloudProbeBuffer = 0;       // CLOUD_PROBE_BUFFER
 inline constexpr GLuint kCloudProbeResultBuffer = 1; // CLOUD_PROBE_RESULT_BUFFER
 

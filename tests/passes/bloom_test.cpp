@@ -1,11 +1,12 @@
 // Bloom tests on synthetic HDR images through a bare graph: a bright block spreads symmetrically and
 // falls off with distance, the chain conserves energy, the default intensity is a small lerp; and
-// the TAA -> bloom chain runs before the composite (which mixes it in) in the Renderer with zero GL
-// errors.
+// the chain from 1/4 res (quality low) against a CPU 4x4 box; and the TAA -> bloom chain runs before the
+// composite (which mixes it in) in the Renderer with zero GL errors.
 #include "lighting_scene.h"
 
 #include "passes/bloom.h"
 #include "passes/taa.h"
+#include "sky_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,82 @@ TEST(Bloom, DefaultIntensityIsASmallLerp) {
   for (int x : {kN / 2, kN / 2 + 3, kN / 2 + 20}) {
     const float want = (1.0f - k) * at(img, x, kN / 2) + k * at(bloom, x, kN / 2);
     EXPECT_NEAR(at(mixed, x, kN / 2), want, 2e-3f * std::max(1.0f, want)) << x;
+  }
+  EXPECT_NO_GL_ERRORS();
+}
+
+// The low preset's chain from 1/4 res: the first level (maxLevels 1: the chain is that level) against
+// a CPU Karis-weighted 4x4 box (glsl/post/bloom_down.comp.glsl BOX4), and the whole chain still
+// conserves energy and spreads a bright block.
+TEST(Bloom, QuarterStartFirstLevelIsAKarisWeighted4x4Box) {
+  REQUIRE_GL();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 3.0f);
+  std::vector<float> img(kN * kN * 4, 1.0f);
+  for (std::size_t i = 0; i < img.size(); ++i)
+    if (i % 4 != 3)
+      img[i] = u(rng);
+  gl::Texture hdr({GL_TEXTURE_2D, GL_RGBA16F, kN, kN, 1, 1}, "test.hdr");
+  hdr.upload(0, GL_RGBA, GL_FLOAT, img.data());
+  // The reference reads the fp16 values the GPU sees.
+  const std::vector<float> src = readRgba32f(hdr.id(), kN, kN);
+  rg::GlBackend backend(false);
+  rg::GraphRuntime runtime(backend, rg::RuntimeOptions{rg::TimingMode::Off});
+  passes::BloomSettings s;
+  s.quarterStart = true;
+  s.maxLevels = 1;
+  passes::Bloom bloom(shaderLoader(), s);
+  constexpr int kQ = kN / 4;
+  std::vector<float> chain(kQ * kQ * 4, -1.0f);
+  {
+    rg::RenderGraph graph(runtime);
+    const passes::BloomData b = bloom.add(graph, graph.importTexture("hdr", hdr.desc(), hdr.id()));
+    ASSERT_EQ(graph.desc(b.chain).width, kQ);
+    struct Data {
+      rg::TextureHandle t;
+    };
+    graph.addPass<Data>(
+        "readback",
+        [&](rg::PassBuilder& pb, Data& d) {
+          d.t = pb.read(b.chain, rg::Usage::HostRead);
+          pb.sideEffect();
+        },
+        [&chain](const Data& d, rg::PassResources& res) {
+          glGetTextureImage(res.texture(d.t), 0, GL_RGBA, GL_FLOAT,
+                            static_cast<GLsizei>(chain.size() * sizeof(float)), chain.data());
+        });
+    graph.execute();
+  }
+  auto px = [&](int x, int y, int c) { return src[(static_cast<std::size_t>(y) * kN + x) * 4 + c]; };
+  for (int qy = 0; qy < kQ; ++qy)
+    for (int qx = 0; qx < kQ; ++qx) {
+      glm::vec3 sum(0.0f);
+      float wsum = 0.0f;
+      for (int quad = 0; quad < 4; ++quad) {
+        const int x0 = 4 * qx + 2 * (quad & 1), y0 = 4 * qy + 2 * (quad >> 1);
+        glm::vec3 box(0.0f);
+        for (int c = 0; c < 3; ++c)
+          box[c] = 0.25f * (px(x0, y0, c) + px(x0 + 1, y0, c) + px(x0, y0 + 1, c) + px(x0 + 1, y0 + 1, c));
+        const float w = 1.0f / (1.0f + glm::dot(box, glm::vec3(0.2126f, 0.7152f, 0.0722f)));
+        sum += box * w;
+        wsum += w;
+      }
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(chain[(static_cast<std::size_t>(qy) * kQ + qx) * 4 + c], sum[c] / wsum, 4e-3f)
+            << qx << "," << qy << " channel " << c;
+    }
+  // The full chain from 1/4: energy kept without Karis, and a bright block still spreads and falls off.
+  s.maxLevels = 3;
+  s.karis = false;
+  s.intensity = 1.0f;
+  EXPECT_NEAR(meanRgb(runBloom(img, s)) / meanRgb(img), 1.0, 0.01);
+  const std::vector<float> out = runBloom(brightBlock(), s);
+  float prev = at(out, kN / 2, kN / 2);
+  for (int d = 4; d <= 32; d *= 2) {
+    const float v = at(out, kN / 2 + d, kN / 2);
+    EXPECT_GT(v, 0.0f) << "distance " << d;
+    EXPECT_LT(v, prev) << "distance " << d;
+    prev = v;
   }
   EXPECT_NO_GL_ERRORS();
 }
