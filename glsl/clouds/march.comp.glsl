@@ -1,8 +1,8 @@
 #version 450 core
 // Planet cloud march (spec §7): per pixel of the (half- or full-resolution) overlay, integrate the
 // shell range in front of the scene depth and store premultiplied (cloud radiance, 1 - transmittance).
-// The overlay texel (x, y) is the ray through the full-resolution pixel (x, y) * stride, so the
-// upsample (composite.comp.glsl) can compare depths exactly.
+// The overlay texel (x, y) is the ray through the full-resolution pixel (x, y) * stride
+// (clouds/texel_ray.glsl), so the upsample (composite.comp.glsl) can compare depths exactly.
 // Sun light at each sample comes through the atmosphere's transmittance LUT (reddened where it
 // grazes); the cloud is then seen through the air between it and the camera (aerial perspective from
 // the same LUTs), so distant clouds melt into the horizon sky instead of standing as a grey wall.
@@ -16,6 +16,7 @@
 #include "lib/atmosphere.glsl"
 #include "clouds/shell.glsl"
 #include "clouds/density.glsl"
+#include "clouds/texel_ray.glsl"
 #ifndef LIGHT_TAPS
 #define LIGHT_TAPS 2
 #endif
@@ -78,29 +79,18 @@ void main() {
   ivec2 o = ivec2(gl_GlobalInvocationID.xy);
 #endif
   if (any(greaterThanEqual(o, imageSize(uOverlay)))) return;
-  ivec2 fullSize = textureSize(uDepth, 0);
-  ivec2 full = min(o * cSteps.z, fullSize - 1);
-  float depth = texelFetch(uDepth, full, 0).r;
-  vec2 ndc = (vec2(full) + 0.5) / vec2(fullSize) * 2.0 - 1.0;
+  CloudRay ray = cloudRay(o);
+  ivec2 full = ray.full;
   vec3 cam = uCameraPos.xyz;
-  vec4 nearP = uInvViewProj * vec4(ndc, 1.0, 1.0); // reverse-Z: depth 1 is the near plane
-  vec3 dir = normalize(nearP.xyz / nearP.w - cam);
-  float tEnd = 1e30;
-  if (depth > 0.0) {
-    vec4 w = uInvViewProj * vec4(ndc, depth, 1.0);
-    tEnd = length(w.xyz / w.w - cam);
-  }
+  vec3 dir = ray.dir;
+  float tEnd = ray.tEnd;
   float planetRadius = uCameraPos.w;
-  // A background pixel whose ray meets the planet sphere looks at ground the depth buffer lacks
-  // (tests, holes): stop there rather than integrate the far side of the shell.
-  vec2 g = raySphereRange(cam, dir, planetRadius);
-  if (g.x <= g.y && g.x > 0.0) tEnd = min(tEnd, g.x);
   vec2 range = shellRange(cam, dir, cShell.x, cShell.y);
   range.y = min(range.y, tEnd);
   if (range.y <= range.x) {
     imageStore(uOverlay, o, vec4(0.0));
 #ifdef TEMPORAL
-    imageStore(uAux, o, vec4(0.0, min(tEnd, kCloudSkyDistance), 0.0, 0.0));
+    imageStore(uAux, o, vec4(0.0, tEnd, 0.0, 0.0));
 #endif
     return;
   }
@@ -153,6 +143,6 @@ void main() {
 #ifdef TEMPORAL
   // Where the cloud is (or, clear, the middle of the shell span): what next frame reprojects.
   float cloudT = weightSum > 0.0 ? depthSum / weightSum : 0.5 * (range.x + range.y);
-  imageStore(uAux, o, vec4(cloudT, min(tEnd, kCloudSkyDistance), 0.0, 0.0));
+  imageStore(uAux, o, vec4(cloudT, tEnd, 0.0, 0.0));
 #endif
 }

@@ -17,7 +17,7 @@ struct CloudTemporalParams {
 };
 static_assert(sizeof(CloudTemporalParams) == 16);
 
-// glsl/clouds/temporal.glsl kCloudSkyDistance: the scene distance of a ray that meets nothing.
+// glsl/clouds/texel_ray.glsl kCloudSkyDistance: the scene distance of a ray that meets nothing.
 inline constexpr float kCloudSkyDistance = 1e9f;
 
 // The marched texel of every 2x2 block on frame `frame`: all four within any 4 consecutive frames;
