@@ -242,6 +242,17 @@ rg::TextureHandle PlanetClouds::add(rg::RenderGraph& g, rg::TextureHandle hdr, r
   return overlay ? addComposite(g, hdr, depth, *overlay) : hdr;
 }
 
+PlanetClouds::MarchReads PlanetClouds::readMarchInputs(rg::PassBuilder& b, const MarchInputs& inputs) {
+  b.read(inputs.base, rg::Usage::Sampled);
+  b.read(inputs.detail, rg::Usage::Sampled);
+  b.read(inputs.params, rg::Usage::Uniform);
+  b.read(inputs.luts.transmittance, rg::Usage::Sampled);
+  MarchReads r;
+  r.skyView = b.read(inputs.luts.skyView, rg::Usage::Sampled);
+  r.depth = b.read(inputs.depth, rg::Usage::Sampled);
+  return r;
+}
+
 std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::TextureHandle depthIn,
                                                        const AtmosphereLutData* skyLuts,
                                                        const FrameInputs& in, glm::ivec2 renderSize) {
@@ -264,29 +275,26 @@ std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::T
   const auto params = importParams(g);
   const glm::ivec2 os = overlaySize(renderSize);
 
+  const MarchInputs inputs{depthIn, base, detail, params, luts};
   if (settings_.quality.temporal)
-    return addTemporalMarch(g, depthIn, luts, base, detail, params, in, os);
+    return addTemporalMarch(g, inputs, in, os);
 
   struct MarchData {
-    rg::TextureHandle overlay, depth, skyView;
+    rg::TextureHandle overlay;
+    MarchReads in;
   };
   const auto& m = g.addPass<MarchData>(
       "Clouds.march",
       [&](rg::PassBuilder& b, MarchData& d) {
-        b.read(base, rg::Usage::Sampled);
-        b.read(detail, rg::Usage::Sampled);
-        b.read(params, rg::Usage::Uniform);
-        b.read(luts.transmittance, rg::Usage::Sampled);
-        d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
-        d.depth = b.read(depthIn, rg::Usage::Sampled);
+        d.in = readMarchInputs(b, inputs);
         // Every texel is written (clear sky stores zero), so the overlay needs no clear.
         const auto created = b.create("clouds.overlay", {GL_TEXTURE_2D, GL_RGBA16F, os.x, os.y, 1, 1});
         d.overlay = b.write(created, rg::Usage::StorageWrite);
       },
       [this](const MarchData& d, rg::PassResources& res) {
         const auto& od = res.desc(d.overlay);
-        dispatchMarch(res.texture(d.overlay), res.texture(d.depth), {od.width, od.height},
-                      res.texture(d.skyView));
+        dispatchMarch(res.texture(d.overlay), res.texture(d.in.depth), {od.width, od.height},
+                      res.texture(d.in.skyView));
       });
   return CloudOverlayData{m.overlay, params};
 }
@@ -294,10 +302,8 @@ std::optional<CloudOverlayData> PlanetClouds::addMarch(rg::RenderGraph& g, rg::T
 // The temporal march: this frame's lattice texels marched into the persistent overlay (and their
 // distances), the rest reprojected from last frame's pair; a frame without usable history (the first,
 // after a resize or --noclouds) marches every texel.
-std::optional<CloudOverlayData>
-PlanetClouds::addTemporalMarch(rg::RenderGraph& g, rg::TextureHandle depthIn, const AtmosphereLutData& luts,
-                               rg::TextureHandle base, rg::TextureHandle detail, rg::BufferHandle params,
-                               const FrameInputs& in, glm::ivec2 os) {
+std::optional<CloudOverlayData> PlanetClouds::addTemporalMarch(rg::RenderGraph& g, const MarchInputs& inputs,
+                                                               const FrameInputs& in, glm::ivec2 os) {
   if (overlays_[0].desc().width != os.x || overlays_[0].desc().height != os.y) {
     for (int i = 0; i < 2; ++i) {
       overlays_[i] = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, os.x, os.y, 1, 1}, "clouds.overlay");
@@ -314,23 +320,19 @@ PlanetClouds::addTemporalMarch(rg::RenderGraph& g, rg::TextureHandle depthIn, co
   const auto aux = g.importTexture("clouds.overlayDistance", aux_[write_].desc(), aux_[write_].id());
 
   struct MarchData {
-    rg::TextureHandle overlay, aux, depth, skyView;
+    rg::TextureHandle overlay, aux;
+    MarchReads in;
   };
   const auto& m = g.addPass<MarchData>(
       "Clouds.march",
       [&](rg::PassBuilder& b, MarchData& d) {
-        b.read(base, rg::Usage::Sampled);
-        b.read(detail, rg::Usage::Sampled);
-        b.read(params, rg::Usage::Uniform);
-        b.read(luts.transmittance, rg::Usage::Sampled);
-        d.skyView = b.read(luts.skyView, rg::Usage::Sampled);
-        d.depth = b.read(depthIn, rg::Usage::Sampled);
+        d.in = readMarchInputs(b, inputs);
         d.overlay = b.write(overlay, rg::Usage::StorageWrite);
         d.aux = b.write(aux, rg::Usage::StorageWrite);
       },
       [this, os, lattice](const MarchData& d, rg::PassResources& res) {
-        dispatchTemporalMarch(res.texture(d.overlay), res.texture(d.aux), res.texture(d.depth), os,
-                              res.texture(d.skyView), lattice);
+        dispatchTemporalMarch(res.texture(d.overlay), res.texture(d.aux), res.texture(d.in.depth), os,
+                              res.texture(d.in.skyView), lattice);
       });
   rg::TextureHandle out = m.overlay;
   if (reproject) {
@@ -344,10 +346,10 @@ PlanetClouds::addTemporalMarch(rg::RenderGraph& g, rg::TextureHandle depthIn, co
     const auto& r = g.addPass<ReprojectData>(
         "Clouds.reproject",
         [&](rg::PassBuilder& b, ReprojectData& d) {
-          b.read(params, rg::Usage::Uniform);
+          b.read(inputs.params, rg::Usage::Uniform);
           d.history = b.read(history, rg::Usage::Sampled);
           d.historyAux = b.read(historyAux, rg::Usage::Sampled);
-          d.depth = b.read(depthIn, rg::Usage::Sampled);
+          d.depth = b.read(inputs.depth, rg::Usage::Sampled);
           d.overlay = b.write(m.overlay, rg::Usage::StorageWrite); // read-modify-write: fresh texels in
           d.aux = b.write(m.aux, rg::Usage::StorageWrite);
         },
@@ -360,7 +362,7 @@ PlanetClouds::addTemporalMarch(rg::RenderGraph& g, rg::TextureHandle depthIn, co
   }
   write_ = read;
   historyValid_ = true;
-  return CloudOverlayData{out, params};
+  return CloudOverlayData{out, inputs.params};
 }
 
 rg::TextureHandle PlanetClouds::addComposite(rg::RenderGraph& g, rg::TextureHandle hdr,

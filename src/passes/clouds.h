@@ -143,11 +143,19 @@ private:
   void bindCommon() const;
   void frameUniforms(const FrameInputs& in);
   render_graph::BufferHandle importParams(render_graph::RenderGraph& g) const;
-  std::optional<CloudOverlayData>
-  addTemporalMarch(render_graph::RenderGraph& g, render_graph::TextureHandle depth,
-                   const AtmosphereLutData& luts, render_graph::TextureHandle base,
-                   render_graph::TextureHandle detail, render_graph::BufferHandle params,
-                   const FrameInputs& in, glm::ivec2 overlaySize);
+  // What every Clouds.march variant reads (the whole and the temporal march declare it alike).
+  struct MarchInputs {
+    render_graph::TextureHandle depth, base, detail;
+    render_graph::BufferHandle params;
+    AtmosphereLutData luts;
+  };
+  // The handles a Clouds.march callback looks up, declared with every read the march makes.
+  struct MarchReads {
+    render_graph::TextureHandle depth, skyView;
+  };
+  static MarchReads readMarchInputs(render_graph::PassBuilder& b, const MarchInputs& inputs);
+  std::optional<CloudOverlayData> addTemporalMarch(render_graph::RenderGraph& g, const MarchInputs& inputs,
+                                                   const FrameInputs& in, glm::ivec2 overlaySize);
 
   CloudSettings settings_;
   const Atmosphere& atmosphere_;
