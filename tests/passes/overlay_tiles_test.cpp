@@ -4,6 +4,8 @@
 // the known answers (nothing for a zero overlay, both neighbours for a texel on a quarter-res edge).
 // The frame with the composite dispatched over the list is byte-equal to the whole-target dispatch:
 // TileClassifyFrame (tests/passes/tile_classify_test.cpp).
+#include "tile_list_readback.h"
+
 #include "common/gl_test_context.h"
 #include "common/test_paths.h"
 #include "gl/buffer.h"
@@ -25,13 +27,6 @@ namespace {
 using namespace terranaut::passes;
 namespace rg = terranaut::render_graph;
 
-std::string show(const std::vector<glm::ivec2>& tiles) {
-  std::string s;
-  for (glm::ivec2 t : tiles)
-    s += "(" + std::to_string(t.x) + "," + std::to_string(t.y) + ") ";
-  return s;
-}
-
 // Classifies an RGBA16F overlay (as Clouds.march's) at this stride on the GPU and reads the list back.
 std::vector<glm::ivec2> classifyOnGpu(const std::vector<glm::vec4>& overlay, glm::ivec2 osize,
                                       glm::ivec2 size, int stride) {
@@ -41,28 +36,14 @@ std::vector<glm::ivec2> classifyOnGpu(const std::vector<glm::vec4>& overlay, glm
   u.steps = {1, 1, stride, 1};
   gl::Buffer params(gl::BufferDesc{sizeof(u), 0, &u, "test.cloudParams"});
   OverlayTileClassifyPass pass(shaderLoader());
-  const std::size_t bytes = tileListBytes(size);
-  std::vector<std::uint32_t> words(bytes / 4);
+  std::vector<std::uint32_t> words;
   rg::ImmediateGraph graph;
   graph.run([&](rg::RenderGraph& g) {
     const rg::BufferHandle list = pass.add(g, g.importTexture("overlay", tex.desc(), tex.id()),
                                            g.importBuffer("params", {sizeof(u)}, params.id()), size);
-    struct Read {
-      rg::BufferHandle list;
-    };
-    g.addPass<Read>(
-        "readback",
-        [&](rg::PassBuilder& b, Read& d) {
-          d.list = b.read(list, rg::Usage::HostRead);
-          b.sideEffect();
-        },
-        [&](const Read& d, rg::PassResources& res) {
-          glGetNamedBufferSubData(res.buffer(d.list), 0, static_cast<GLsizeiptr>(bytes), words.data());
-        });
+    addTileListReadback(g, "readback", list, size, words);
   });
-  EXPECT_EQ(words[1], 1u); // DispatchIndirectCommand {n, 1, 1}
-  EXPECT_EQ(words[2], 1u);
-  return decodeTileList(words);
+  return checkedTileList(words);
 }
 
 struct OverlayCase {

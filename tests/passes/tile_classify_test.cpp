@@ -4,6 +4,7 @@
 // Clouds.composite over Clouds.tiles' list, tests/passes/overlay_tiles_test.cpp) is byte-equal to the
 // whole-target dispatches at the low and high presets' set-ups.
 #include "lighting_scene.h"
+#include "tile_list_readback.h"
 
 #include "app/image_diff.h"
 #include "common/test_paths.h"
@@ -27,43 +28,19 @@ namespace {
 using namespace terranaut::passes;
 namespace rg = terranaut::render_graph;
 
-std::string show(const std::vector<glm::ivec2>& tiles) {
-  std::string s;
-  for (glm::ivec2 t : tiles)
-    s += "(" + std::to_string(t.x) + "," + std::to_string(t.y) + ") ";
-  return s;
-}
-
 // Classifies a depth image on the GPU (GL_DEPTH_COMPONENT32F, as the G-buffer's) and reads both lists back.
 TileClasses classifyOnGpu(const std::vector<float>& depth, int w, int h) {
   gl::Texture tex({GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, w, h, 1, 1}, "test.depth");
   tex.upload(0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   TileClassifyPass pass(shaderLoader());
-  const std::size_t bytes = tileListBytes({w, h});
-  std::vector<std::uint32_t> sky(bytes / 4), geometry(bytes / 4);
+  std::vector<std::uint32_t> sky, geometry;
   rg::ImmediateGraph graph;
   graph.run([&](rg::RenderGraph& g) {
     const TileListData lists = pass.add(g, g.importTexture("depth", tex.desc(), tex.id()));
-    struct Read {
-      rg::BufferHandle sky, geometry;
-    };
-    g.addPass<Read>(
-        "readback",
-        [&](rg::PassBuilder& b, Read& d) {
-          d.sky = b.read(lists.sky, rg::Usage::HostRead);
-          d.geometry = b.read(lists.geometry, rg::Usage::HostRead);
-          b.sideEffect();
-        },
-        [&](const Read& d, rg::PassResources& res) {
-          glGetNamedBufferSubData(res.buffer(d.sky), 0, static_cast<GLsizeiptr>(bytes), sky.data());
-          glGetNamedBufferSubData(res.buffer(d.geometry), 0, static_cast<GLsizeiptr>(bytes), geometry.data());
-        });
+    addTileListReadback(g, "readback.sky", lists.sky, {w, h}, sky);
+    addTileListReadback(g, "readback.geometry", lists.geometry, {w, h}, geometry);
   });
-  EXPECT_EQ(sky[1], 1u); // DispatchIndirectCommand {n, 1, 1}
-  EXPECT_EQ(sky[2], 1u);
-  EXPECT_EQ(geometry[1], 1u);
-  EXPECT_EQ(geometry[2], 1u);
-  return {decodeTileList(sky), decodeTileList(geometry)};
+  return {checkedTileList(sky), checkedTileList(geometry)};
 }
 
 struct DepthCase {
